@@ -1,0 +1,40 @@
+# dv::engine, the Qt-free core: data model, file formats, project store, media, and later
+# the AAM, gestures, HMMs, clustering, synthesis and rig mapping. Never links Qt.
+
+find_package(SQLite3 REQUIRED)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil libswresample)
+
+add_library(dv_engine STATIC
+  src/core/error.cpp
+  src/core/phoneset.cpp
+  src/core/tier.cpp
+  src/core/timebase.cpp
+  src/io/labelfile.cpp
+  src/io/segmentlabels.cpp
+  src/io/textcodec.cpp
+  src/io/textcodec.h
+  src/io/textgrid.cpp
+  src/media/audio.cpp
+  src/media/video.cpp
+  src/store/importer.cpp
+  src/store/project.cpp
+  src/store/schema.cpp
+  src/store/schema.h
+  src/store/sqlite.cpp
+  src/store/sqlite.h
+)
+add_library(dv::engine ALIAS dv_engine)
+
+target_include_directories(dv_engine
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_compile_features(dv_engine PUBLIC cxx_std_20)
+target_link_libraries(dv_engine
+  PUBLIC Threads::Threads
+  PRIVATE dv::warnings dv::sanitizers SQLite::SQLite3 ${OpenCV_LIBS} Eigen3::Eigen PkgConfig::LIBAV)
+target_include_directories(dv_engine SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_compile_definitions(dv_engine PRIVATE DV_VERSION="${PROJECT_VERSION}")

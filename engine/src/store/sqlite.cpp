@@ -1,0 +1,184 @@
+#include "sqlite.h"
+
+#include "dv/core/error.h"
+
+#include <sqlite3.h>
+
+namespace dv::store {
+
+Database::Database(const std::string &path, Mode mode)
+    : mPath(path)
+{
+    int flags = SQLITE_OPEN_NOMUTEX;
+    switch (mode) {
+    case Mode::ReadOnly:
+        flags |= SQLITE_OPEN_READONLY;
+        break;
+    case Mode::ReadWrite:
+        flags |= SQLITE_OPEN_READWRITE;
+        break;
+    case Mode::Create:
+        flags |= SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE;
+        break;
+    }
+    const int rc = sqlite3_open_v2(path.c_str(), &mDb, flags, nullptr);
+    if (rc != SQLITE_OK) {
+        const std::string message = mDb ? sqlite3_errmsg(mDb) : sqlite3_errstr(rc);
+        sqlite3_close(mDb);
+        mDb = nullptr;
+        throw Error(path, 0, "cannot be opened: " + message);
+    }
+    sqlite3_extended_result_codes(mDb, 1);
+    sqlite3_busy_timeout(mDb, 5000);
+}
+
+Database::~Database()
+{
+    sqlite3_close(mDb);
+}
+
+void Database::fail(const std::string &what) const
+{
+    const int code = sqlite3_errcode(mDb);
+    std::string message = what + ": " + sqlite3_errmsg(mDb);
+    if (code == SQLITE_FULL)
+        message = what + ": the disk is full";
+    else if ((code & 0xFF) == SQLITE_READONLY)
+        message = what + ": the project is read-only here";
+    else if ((code & 0xFF) == SQLITE_NOTADB)
+        message = "is not a DV Studio project (not an SQLite database)";
+    else if ((code & 0xFF) == SQLITE_CORRUPT)
+        message = what + ": the project file is damaged (" + sqlite3_errmsg(mDb) + ")";
+    throw Error(mPath, 0, message);
+}
+
+void Database::exec(std::string_view sql)
+{
+    char *err = nullptr;
+    const std::string s(sql);
+    if (sqlite3_exec(mDb, s.c_str(), nullptr, nullptr, &err) != SQLITE_OK) {
+        sqlite3_free(err);
+        fail("SQL failed");
+    }
+}
+
+std::int64_t Database::lastInsertRowId() const
+{
+    return sqlite3_last_insert_rowid(mDb);
+}
+
+std::int64_t Database::queryInteger(std::string_view sql)
+{
+    Statement st(*this, sql);
+    if (!st.step())
+        return 0;
+    return st.integer(0);
+}
+
+std::optional<std::string> Database::queryText(std::string_view sql)
+{
+    Statement st(*this, sql);
+    if (!st.step() || st.isNull(0))
+        return std::nullopt;
+    return st.text(0);
+}
+
+Statement::Statement(Database &db, std::string_view sql)
+    : mDb(db)
+{
+    if (sqlite3_prepare_v2(db.handle(), sql.data(), int(sql.size()), &mStmt, nullptr) != SQLITE_OK)
+        db.fail("cannot read the project");
+}
+
+Statement::~Statement()
+{
+    sqlite3_finalize(mStmt);
+}
+
+Statement &Statement::bind(int index, std::int64_t value)
+{
+    sqlite3_bind_int64(mStmt, index, value);
+    return *this;
+}
+
+Statement &Statement::bind(int index, double value)
+{
+    sqlite3_bind_double(mStmt, index, value);
+    return *this;
+}
+
+Statement &Statement::bind(int index, std::string_view value)
+{
+    sqlite3_bind_text(mStmt, index, value.data(), int(value.size()), SQLITE_TRANSIENT);
+    return *this;
+}
+
+Statement &Statement::bindNull(int index)
+{
+    sqlite3_bind_null(mStmt, index);
+    return *this;
+}
+
+bool Statement::step()
+{
+    const int rc = sqlite3_step(mStmt);
+    if (rc == SQLITE_ROW)
+        return true;
+    if (rc == SQLITE_DONE)
+        return false;
+    mDb.fail("cannot access the project");
+}
+
+void Statement::run()
+{
+    while (step()) {
+    }
+    reset();
+}
+
+void Statement::reset()
+{
+    sqlite3_reset(mStmt);
+    sqlite3_clear_bindings(mStmt);
+}
+
+std::int64_t Statement::integer(int column) const
+{
+    return sqlite3_column_int64(mStmt, column);
+}
+
+double Statement::real(int column) const
+{
+    return sqlite3_column_double(mStmt, column);
+}
+
+std::string Statement::text(int column) const
+{
+    const auto *p = reinterpret_cast<const char *>(sqlite3_column_text(mStmt, column));
+    return p ? std::string(p, std::size_t(sqlite3_column_bytes(mStmt, column))) : std::string();
+}
+
+bool Statement::isNull(int column) const
+{
+    return sqlite3_column_type(mStmt, column) == SQLITE_NULL;
+}
+
+Transaction::Transaction(Database &db)
+    : mDb(db)
+{
+    mDb.exec("BEGIN IMMEDIATE");
+}
+
+Transaction::~Transaction()
+{
+    if (!mDone)
+        sqlite3_exec(mDb.handle(), "ROLLBACK", nullptr, nullptr, nullptr);
+}
+
+void Transaction::commit()
+{
+    mDb.exec("COMMIT");
+    mDone = true;
+}
+
+} // namespace dv::store

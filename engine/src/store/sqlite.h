@@ -1,0 +1,90 @@
+#pragma once
+// A thin RAII layer over SQLite's C API, private to the store. Every failure becomes a
+// dv::Error that names the project file.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+
+struct sqlite3;
+struct sqlite3_stmt;
+
+namespace dv::store {
+
+class Database;
+
+class Statement
+{
+public:
+    Statement(Database &db, std::string_view sql);
+    ~Statement();
+    Statement(const Statement &) = delete;
+    Statement &operator=(const Statement &) = delete;
+
+    Statement &bind(int index, std::int64_t value);
+    Statement &bind(int index, int value) { return bind(index, std::int64_t(value)); }
+    Statement &bind(int index, double value);
+    Statement &bind(int index, std::string_view value);
+    Statement &bind(int index, const char *value) { return bind(index, std::string_view(value)); }
+    Statement &bind(int index, const std::string &value) { return bind(index, std::string_view(value)); }
+    Statement &bindNull(int index);
+
+    // Runs to the next row: true when a row is available, false when done.
+    bool step();
+    // Runs a statement that returns no rows.
+    void run();
+    void reset();
+
+    std::int64_t integer(int column) const;
+    double real(int column) const;
+    std::string text(int column) const;
+    bool isNull(int column) const;
+
+private:
+    Database &mDb;
+    sqlite3_stmt *mStmt = nullptr;
+};
+
+class Database
+{
+public:
+    enum class Mode { ReadOnly, ReadWrite, Create };
+
+    Database(const std::string &path, Mode mode);
+    ~Database();
+    Database(const Database &) = delete;
+    Database &operator=(const Database &) = delete;
+
+    void exec(std::string_view sql);
+    std::int64_t lastInsertRowId() const;
+    sqlite3 *handle() const { return mDb; }
+    const std::string &path() const { return mPath; }
+
+    // A single integer from a query like "PRAGMA user_version".
+    std::int64_t queryInteger(std::string_view sql);
+    std::optional<std::string> queryText(std::string_view sql);
+
+    [[noreturn]] void fail(const std::string &what) const;
+
+private:
+    sqlite3 *mDb = nullptr;
+    std::string mPath;
+};
+
+// BEGIN IMMEDIATE ... COMMIT; rolls back when destroyed without commit().
+class Transaction
+{
+public:
+    explicit Transaction(Database &db);
+    ~Transaction();
+    Transaction(const Transaction &) = delete;
+    Transaction &operator=(const Transaction &) = delete;
+    void commit();
+
+private:
+    Database &mDb;
+    bool mDone = false;
+};
+
+} // namespace dv::store

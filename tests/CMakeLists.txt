@@ -1,0 +1,35 @@
+# Tests. Engine tests use GoogleTest so that they build with no Qt on their include path;
+# ui and studio tests are QtTest programs. One helper per kind registers them with CTest.
+
+find_package(GTest REQUIRED)
+
+set(DV_TESTS_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
+set(DV_TEST_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+# dv_add_engine_test(<name> SOURCES ... [LABELS ...])
+function(dv_add_engine_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE dv::engine dv::warnings dv::sanitizers GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE DV_TEST_DATA_DIR="${DV_TEST_DATA_DIR}")
+  target_include_directories(${name} PRIVATE ${DV_TESTS_DIR}/engine)
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES LABELS "engine;${ARG_LABELS}")
+endfunction()
+
+add_subdirectory(engine)
+
+if(DV_BUILD_GUI)
+  add_subdirectory(ui)
+  add_subdirectory(studio)
+endif()
+
+if(DV_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()
+
+# The engine never sees Qt: no engine source may include a Qt header.
+add_test(NAME engine_has_no_qt
+  COMMAND ${CMAKE_COMMAND} -DENGINE_DIR=${PROJECT_SOURCE_DIR}/engine
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_engine_has_no_qt.cmake)
+set_tests_properties(engine_has_no_qt PROPERTIES LABELS "engine")

@@ -1,0 +1,12 @@
+# Benchmarks: Google Benchmark programs that print timings with their input sizes. They are
+# not tests (CTest does not run them); run them by hand, e.g. build/dev/bin/bench_io.
+find_package(benchmark REQUIRED)
+
+function(dv_add_benchmark name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE dv::engine dv::warnings benchmark::benchmark ${ARG_LIBS})
+  target_compile_definitions(${name} PRIVATE DV_TEST_DATA_DIR="${DV_TEST_DATA_DIR}")
+endfunction()
+
+dv_add_benchmark(bench_io SOURCES bench_io.cpp)
