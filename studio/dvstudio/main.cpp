@@ -1,0 +1,36 @@
+// dvstudio: the DV Studio application. Everything but start-up lives in the ui library.
+
+#include "appsupport.h"
+#include "dv/plugin/pluginmanager.h"
+#include "mainwindow/mainwindow.h"
+
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QFileInfo>
+
+int main(int argc, char *argv[])
+{
+    QApplication app(argc, argv);
+    dv::setApplicationIdentity(app, QStringLiteral("DV Studio"));
+    app.setDesktopFileName(QStringLiteral("org.dvstudio.DVStudio"));
+    dv::installTranslators(app);
+
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QCoreApplication::translate(
+        "main", "DV Studio: dynamic visemes from speech video, speech animation for any character."));
+    parser.addHelpOption();
+    parser.addVersionOption();
+    parser.addPositionalArgument(QStringLiteral("project"),
+                                 QCoreApplication::translate("main", "The project (.dvproj) to open."),
+                                 QStringLiteral("[PROJECT]"));
+    parser.process(app);
+
+    dv::PluginManager plugins;
+    plugins.loadAll();
+    dv::MainWindow window(&plugins);
+    window.show();
+    const QStringList args = parser.positionalArguments();
+    if (!args.isEmpty())
+        window.openProject(QFileInfo(args.first()).absoluteFilePath());
+    return app.exec();
+}

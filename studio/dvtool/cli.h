@@ -1,0 +1,119 @@
+#pragma once
+// dvtool's command-line framework: subcommands with their own options and help, usage
+// errors that say what to do, and a progress bar on stderr when stderr is a terminal.
+//
+// Exit codes: 0 success, 1 the work failed (a bad file, a locked project), 2 the command
+// line was wrong, 130 interrupted by Ctrl+C.
+
+#include "dv/core/progress.h"
+
+#include <QCoreApplication>
+#include <QHash>
+#include <QList>
+#include <QString>
+#include <QStringList>
+#include <QTextStream>
+
+#include <functional>
+
+namespace dvtool {
+
+struct Tr
+{
+    Q_DECLARE_TR_FUNCTIONS(dvtool)
+};
+
+enum ExitCode { Success = 0, Failure = 1, UsageError = 2, Interrupted = 130 };
+
+struct Option
+{
+    QString name;      // long name without dashes: "format"
+    QChar shortName;   // or QChar() for none
+    QString valueName; // "FILE"; empty for a flag
+    QString help;      // one line, translated
+};
+
+class Invocation;
+
+struct Command
+{
+    QString name;
+    QString summary;     // one line for the command list
+    QString usage;       // arguments after the command name: "PROJECT [FILE...]"
+    QString description; // paragraphs for --help
+    QList<Option> options;
+    int minArgs = 0;
+    int maxArgs = -1; // -1: any number
+    std::function<int(Invocation &)> run;
+};
+
+// A parsed command line of one command.
+class Invocation
+{
+public:
+    Invocation(const Command &command, QTextStream &out, QTextStream &err)
+        : mCommand(command)
+        , mOut(out)
+        , mErr(err)
+    {
+    }
+
+    const Command &command() const { return mCommand; }
+    const QStringList &args() const { return mArgs; }
+    bool isSet(const QString &option) const { return mValues.contains(option); }
+    QString value(const QString &option, const QString &fallback = {}) const
+    {
+        return mValues.contains(option) ? mValues.value(option).last() : fallback;
+    }
+    QTextStream &out() { return mOut; }
+    QTextStream &err() { return mErr; }
+
+    // "dvtool <cmd>: message" on stderr; returns Failure.
+    int fail(const QString &message);
+    // A usage error: the message and a pointer to --help; returns UsageError.
+    int usageError(const QString &message);
+
+    // Parses an option value as a number; on failure reports a usage error.
+    bool number(const QString &option, double *value, int *exitCode);
+
+    // A progress callback drawing a bar on stderr when it is a terminal (silent
+    // otherwise); it also turns Ctrl+C into a cancellation.
+    dv::ProgressCallback progress();
+    // Ends the bar's line, if one was drawn.
+    void endProgress();
+
+    bool wasInterrupted() const;
+
+private:
+    friend class Cli;
+    const Command &mCommand;
+    QStringList mArgs;
+    QHash<QString, QStringList> mValues;
+    QTextStream &mOut;
+    QTextStream &mErr;
+    bool mBarDrawn = false;
+    qint64 mLastDraw = 0;
+};
+
+class Cli
+{
+public:
+    Cli();
+    void add(Command command);
+    int run(const QStringList &arguments);
+
+private:
+    void printOverview(QTextStream &s) const;
+    void printCommandHelp(const Command &c, QTextStream &s) const;
+    const Command *find(const QString &name) const;
+
+    QList<Command> mCommands;
+    QTextStream mOut;
+    QTextStream mErr;
+};
+
+// Registers every dvtool command.
+void registerProjectCommands(Cli &cli);
+void registerLabelCommands(Cli &cli);
+
+} // namespace dvtool

@@ -1,0 +1,1 @@
+# Tests of dvtool and dvstudio as programs (filled in below)

@@ -1,0 +1,39 @@
+# dv::ui, the Qt Widgets library of the studio: documents, undo commands, item models,
+# editors, widgets, dialogs and the main window shell. dvstudio's main() only starts it.
+
+find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Multimedia Concurrent)
+
+add_library(dv_ui STATIC
+  commands/commandids.h
+  commands/labelcommands.cpp
+  commands/labelcommands.h
+  dialogs/importdialog.cpp
+  dialogs/importdialog.h
+  document/projectdocument.cpp
+  document/projectdocument.h
+  editors/corpuseditor.cpp
+  editors/corpuseditor.h
+  editors/editor.cpp
+  editors/editor.h
+  editors/labellingeditor.cpp
+  editors/labellingeditor.h
+  mainwindow/mainwindow.cpp
+  mainwindow/mainwindow.h
+  mainwindow/recentfiles.cpp
+  mainwindow/recentfiles.h
+  media/playback.cpp
+  media/playback.h
+  models/utterancetablemodel.cpp
+  models/utterancetablemodel.h
+  widgets/timelineview.cpp
+  widgets/timelineview.h
+  widgets/videoview.cpp
+  widgets/videoview.h
+  resources/ui.qrc
+)
+add_library(dv::ui ALIAS dv_ui)
+set_target_properties(dv_ui PROPERTIES AUTOMOC ON AUTORCC ON)
+target_include_directories(dv_ui PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
+target_link_libraries(dv_ui
+  PUBLIC dv::engine dv::pluginapi Qt6::Widgets Qt6::Multimedia Qt6::Concurrent
+  PRIVATE dv::warnings dv::sanitizers dv::qt_strict)

@@ -1,0 +1,11 @@
+#pragma once
+// Merge ids of the undo commands that merge (QUndoCommand::id()); one enum for all, so
+// that no two kinds of command ever share an id.
+
+namespace dv {
+
+enum class CommandId {
+    MoveBoundary = 1,
+};
+
+} // namespace dv

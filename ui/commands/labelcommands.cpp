@@ -1,0 +1,79 @@
+#include "labelcommands.h"
+
+#include "commandids.h"
+#include "document/projectdocument.h"
+
+#include <QCoreApplication>
+
+namespace dv {
+
+EditTier::EditTier(ProjectDocument *document, std::int64_t utterance, int tierIndex, Tier before, Tier after,
+                   const QString &text)
+    : QUndoCommand(text)
+    , mDocument(document)
+    , mUtterance(utterance)
+    , mTierIndex(tierIndex)
+    , mBefore(std::move(before))
+    , mAfter(std::move(after))
+{
+}
+
+void EditTier::undo()
+{
+    mDocument->setTier(mUtterance, mTierIndex, mBefore);
+}
+
+void EditTier::redo()
+{
+    const bool stored = mDocument->setTier(mUtterance, mTierIndex, mAfter);
+    if (mFirstRedo && !stored)
+        setObsolete(true);
+    mFirstRedo = false;
+}
+
+MoveBoundary::MoveBoundary(ProjectDocument *document, std::int64_t utterance, int tierIndex, int boundary,
+                           int drag, Tier before, Tier after)
+    : EditTier(document, utterance, tierIndex, std::move(before), std::move(after),
+               QCoreApplication::translate("dv::MoveBoundary", "Move Boundary"))
+    , mBoundary(boundary)
+    , mDrag(drag)
+{
+}
+
+int MoveBoundary::id() const
+{
+    return int(CommandId::MoveBoundary);
+}
+
+bool MoveBoundary::mergeWith(const QUndoCommand *other)
+{
+    const auto *o = static_cast<const MoveBoundary *>(other);
+    if (o->mDrag != mDrag || o->mUtterance != mUtterance || o->mTierIndex != mTierIndex || o->mBoundary != mBoundary)
+        return false;
+    mAfter = o->mAfter;
+    if (mAfter == mBefore)
+        setObsolete(true);
+    return true;
+}
+
+AddBoundary::AddBoundary(ProjectDocument *document, std::int64_t utterance, int tierIndex, Tier before, Tier after)
+    : EditTier(document, utterance, tierIndex, std::move(before), std::move(after),
+               QCoreApplication::translate("dv::AddBoundary", "Add Boundary"))
+{
+}
+
+RemoveBoundary::RemoveBoundary(ProjectDocument *document, std::int64_t utterance, int tierIndex, Tier before,
+                               Tier after)
+    : EditTier(document, utterance, tierIndex, std::move(before), std::move(after),
+               QCoreApplication::translate("dv::RemoveBoundary", "Remove Boundary"))
+{
+}
+
+RenameInterval::RenameInterval(ProjectDocument *document, std::int64_t utterance, int tierIndex, Tier before,
+                               Tier after)
+    : EditTier(document, utterance, tierIndex, std::move(before), std::move(after),
+               QCoreApplication::translate("dv::RenameInterval", "Rename Interval"))
+{
+}
+
+} // namespace dv

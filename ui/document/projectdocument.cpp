@@ -1,0 +1,164 @@
+#include "projectdocument.h"
+
+#include "dv/core/error.h"
+#include "dv/core/phoneset.h"
+#include "dv/plugin/qtconvert.h"
+#include "dv/store/importer.h"
+#include "dv/store/project.h"
+
+#include <QFileInfo>
+#include <QUndoStack>
+
+namespace dv {
+
+ProjectDocument::ProjectDocument(std::unique_ptr<Project> project)
+    : mProject(std::move(project))
+    , mUndoStack(new QUndoStack(this))
+{
+    reloadUtterances();
+}
+
+ProjectDocument::~ProjectDocument() = default;
+
+std::unique_ptr<ProjectDocument> ProjectDocument::open(const QString &path, QString *error)
+{
+    try {
+        return std::unique_ptr<ProjectDocument>(new ProjectDocument(Project::open(toPath(path))));
+    } catch (const Error &e) {
+        *error = toQString(e.what());
+        return nullptr;
+    }
+}
+
+std::unique_ptr<ProjectDocument> ProjectDocument::create(const QString &path, QString *error)
+{
+    try {
+        return std::unique_ptr<ProjectDocument>(new ProjectDocument(Project::create(toPath(path))));
+    } catch (const Error &e) {
+        *error = toQString(e.what());
+        return nullptr;
+    }
+}
+
+QString ProjectDocument::path() const
+{
+    return toQString(mProject->path());
+}
+
+QString ProjectDocument::displayName() const
+{
+    return QFileInfo(path()).fileName();
+}
+
+const Utterance *ProjectDocument::utterance(std::int64_t id)
+{
+    auto it = mLoaded.find(id);
+    if (it != mLoaded.end())
+        return &it->second;
+    try {
+        auto [pos, inserted] = mLoaded.emplace(id, mProject->loadUtterance(id));
+        return &pos->second;
+    } catch (const Error &e) {
+        emit errorOccurred(toQString(e.what()));
+        return nullptr;
+    }
+}
+
+void ProjectDocument::reloadUtterances()
+{
+    try {
+        mSummaries = mProject->utterances();
+    } catch (const Error &e) {
+        emit errorOccurred(toQString(e.what()));
+    }
+    mLoaded.clear();
+    bool currentExists = false;
+    for (const UtteranceSummary &s : mSummaries)
+        currentExists |= s.id == mCurrent;
+    if (!currentExists)
+        mCurrent = mSummaries.empty() ? 0 : mSummaries.front().id;
+    mSelection = defaultSelection(mCurrent);
+    emit utterancesChanged();
+    emit currentUtteranceChanged(mCurrent);
+    emit selectionChanged();
+}
+
+LabelSelection ProjectDocument::defaultSelection(std::int64_t id)
+{
+    LabelSelection sel;
+    if (const Utterance *u = id ? utterance(id) : nullptr) {
+        if (u->tiers.phonesTier() >= 0)
+            sel.tier = u->tiers.phonesTier();
+        else if (!u->tiers.tiers.empty())
+            sel.tier = 0;
+    }
+    return sel;
+}
+
+void ProjectDocument::setCurrentUtterance(std::int64_t id)
+{
+    if (id == mCurrent)
+        return;
+    mCurrent = id;
+    mSelection = defaultSelection(id);
+    emit currentUtteranceChanged(id);
+    emit selectionChanged();
+}
+
+bool ProjectDocument::setTier(std::int64_t id, int index, const Tier &tier)
+{
+    Utterance *u = nullptr;
+    if (const Utterance *loaded = utterance(id))
+        u = &mLoaded.at(loaded->id);
+    if (!u || index < 0 || index >= int(u->tiers.tiers.size()))
+        return false;
+    try {
+        mProject->setTier(id, index, tier);
+    } catch (const Error &e) {
+        emit errorOccurred(toQString(e.what()));
+        return false;
+    }
+    u->tiers.tiers[std::size_t(index)] = tier;
+    // Keep the corpus table's counts current.
+    for (UtteranceSummary &s : mSummaries) {
+        if (s.id != id)
+            continue;
+        const int phones = u->tiers.phonesTier();
+        const int words = u->tiers.wordsTier();
+        auto count = [&](int t) {
+            int n = 0;
+            if (t < 0)
+                return 0;
+            for (const Interval &iv : u->tiers.tiers[std::size_t(t)].intervals)
+                n += !iv.label.empty() && !PhoneSet::timit().isSilence(iv.label);
+            return n;
+        };
+        s.phoneCount = count(phones);
+        s.wordCount = count(words);
+    }
+    // A selection pointing past the edited tier's end would dangle.
+    if (mSelection.tier == index) {
+        if (mSelection.interval >= tier.size())
+            mSelection.interval = tier.size() - 1;
+        if (mSelection.boundary > tier.boundaryCount())
+            mSelection.boundary = 0;
+    }
+    emit tierChanged(id, index);
+    return true;
+}
+
+void ProjectDocument::setSelection(const LabelSelection &selection)
+{
+    if (selection == mSelection)
+        return;
+    mSelection = selection;
+    emit selectionChanged();
+}
+
+ImportSummary ProjectDocument::importSources(const std::vector<ImportSource> &sources, const ImportOptions &options,
+                                             const std::function<bool(double, std::string_view)> &progress)
+{
+    return dv::importSources(*mProject, sources, options, progress);
+}
+
+} // namespace dv

@@ -1,0 +1,100 @@
+#pragma once
+// ProjectDocument: an open project as the studio sees it. It owns the engine's Project,
+// the document's undo stack, the utterances loaded so far and the selection.
+//
+// Edits go through undo commands, which call the set...() methods here; each of those
+// writes to the project file first (one transaction) and only then changes the document
+// and emits the matching signal, so what the views show is always what is stored.
+
+#include "dv/core/utterance.h"
+
+#include <QObject>
+#include <QString>
+
+#include <functional>
+#include <map>
+#include <string_view>
+#include <memory>
+#include <vector>
+
+class QUndoStack;
+
+namespace dv {
+
+class Project;
+struct ImportSource;
+struct ImportOptions;
+struct ImportSummary;
+
+// What is selected in the labelling editor. Times in seconds.
+struct LabelSelection
+{
+    int tier = -1;      // selected tier index, -1 none
+    int interval = -1;  // selected interval in that tier, -1 none
+    int boundary = 0;   // selected boundary in that tier (1..n-1), 0 none
+    double cursor = 0;  // the cursor time
+    double start = 0;   // selected time range; start == end: none
+    double end = 0;
+
+    friend bool operator==(const LabelSelection &, const LabelSelection &) = default;
+};
+
+class ProjectDocument : public QObject
+{
+    Q_OBJECT
+
+public:
+    // Open or create; on failure returns null and sets *error (the file is untouched).
+    static std::unique_ptr<ProjectDocument> open(const QString &path, QString *error);
+    static std::unique_ptr<ProjectDocument> create(const QString &path, QString *error);
+    ~ProjectDocument() override;
+
+    QString path() const;
+    QString displayName() const;
+    Project &project() { return *mProject; }
+    QUndoStack *undoStack() const { return mUndoStack; }
+
+    // ---- utterances
+    const std::vector<UtteranceSummary> &utterances() const { return mSummaries; }
+    // Loads (once) and returns the utterance; null if there is no such id.
+    const Utterance *utterance(std::int64_t id);
+    // Re-reads the list from the project (after an import).
+    void reloadUtterances();
+
+    std::int64_t currentUtterance() const { return mCurrent; }
+    void setCurrentUtterance(std::int64_t id);
+
+    // ---- editing (called by undo commands)
+    // Stores `tier` as tier `index` of utterance `id`. On failure emits errorOccurred,
+    // changes nothing and returns false.
+    bool setTier(std::int64_t id, int index, const Tier &tier);
+
+    // ---- selection
+    const LabelSelection &selection() const { return mSelection; }
+    void setSelection(const LabelSelection &selection);
+
+    // Runs an import on this project (called by the import dialog's worker; the document
+    // must not be used by anything else meanwhile), then reloads the utterance list.
+    ImportSummary importSources(const std::vector<ImportSource> &sources, const ImportOptions &options,
+                                const std::function<bool(double, std::string_view)> &progress);
+
+signals:
+    void utterancesChanged();
+    void currentUtteranceChanged(std::int64_t id);
+    void tierChanged(std::int64_t id, int tierIndex);
+    void selectionChanged();
+    void errorOccurred(const QString &message);
+
+private:
+    explicit ProjectDocument(std::unique_ptr<Project> project);
+    LabelSelection defaultSelection(std::int64_t id);
+
+    std::unique_ptr<Project> mProject;
+    QUndoStack *mUndoStack;
+    std::vector<UtteranceSummary> mSummaries;
+    std::map<std::int64_t, Utterance> mLoaded;
+    std::int64_t mCurrent = 0;
+    LabelSelection mSelection;
+};
+
+} // namespace dv

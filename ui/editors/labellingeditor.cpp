@@ -1,0 +1,235 @@
+#include "labellingeditor.h"
+
+#include "document/projectdocument.h"
+#include "dv/plugin/labelio.h"
+#include "dv/plugin/qtconvert.h"
+#include "media/playback.h"
+#include "widgets/timelineview.h"
+#include "widgets/videoview.h"
+
+#include <QAction>
+#include <QComboBox>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QMessageBox>
+#include <QSettings>
+#include <QSplitter>
+#include <QToolBar>
+
+namespace dv {
+
+LabellingEditor::LabellingEditor(const LabelIO *labelIO, QObject *parent)
+    : Editor(parent)
+    , mLabelIO(labelIO)
+    , mPlayback(new Playback(this))
+    , mSplitter(new QSplitter(Qt::Vertical))
+    , mToolBar(new QToolBar(tr("Labelling")))
+    , mUtteranceBox(new QComboBox)
+{
+    mToolBar->setObjectName(QStringLiteral("labellingToolBar"));
+    mUtteranceBox->setMinimumContentsLength(18);
+    mUtteranceBox->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    mUtteranceBox->setToolTip(tr("The utterance being labelled"));
+    mToolBar->addWidget(mUtteranceBox);
+    connect(mUtteranceBox, &QComboBox::activated, this, [this](int index) {
+        if (mDocument)
+            mDocument->setCurrentUtterance(mUtteranceBox->itemData(index).toLongLong());
+    });
+    mToolBar->addSeparator();
+
+    auto add = [this](const QString &icon, const QString &text, const QKeySequence &key, auto slot) {
+        QAction *a = mToolBar->addAction(QIcon::fromTheme(icon), text);
+        if (!key.isEmpty()) {
+            a->setShortcut(key);
+            a->setShortcutContext(Qt::WidgetWithChildrenShortcut);
+            a->setToolTip(QStringLiteral("%1 (%2)").arg(text, key.toString(QKeySequence::NativeText)));
+        }
+        connect(a, &QAction::triggered, this, slot);
+        // The shortcuts work wherever the focus is inside the editor.
+        mSplitter->addAction(a);
+        mDocumentActions << a;
+        return a;
+    };
+    add(QStringLiteral("media-skip-backward"), tr("Previous Frame"), QKeySequence(Qt::Key_Comma), [this] { stepFrames(-1); });
+    mPlay = add(QStringLiteral("media-playback-start"), tr("Play / Pause"), QKeySequence(Qt::Key_Space), [this] { togglePlay(); });
+    add(QStringLiteral("media-skip-forward"), tr("Next Frame"), QKeySequence(Qt::Key_Period), [this] { stepFrames(1); });
+    add(QStringLiteral("media-playlist-repeat"), tr("Play Selection"), QKeySequence(), [this] { mTimeline->playSelection(); })
+        ->setToolTip(tr("Play the selection (Tab)"));
+    mToolBar->addSeparator();
+    add(QStringLiteral("zoom-in"), tr("Zoom In"), QKeySequence(QKeySequence::ZoomIn), [this] { mTimeline->zoomIn(); });
+    add(QStringLiteral("zoom-out"), tr("Zoom Out"), QKeySequence(QKeySequence::ZoomOut), [this] { mTimeline->zoomOut(); });
+    add(QStringLiteral("zoom-fit-best"), tr("Show All"), QKeySequence(Qt::CTRL | Qt::Key_0), [this] { mTimeline->zoomToAll(); });
+    add(QStringLiteral("zoom-select"), tr("Zoom to Selection"), QKeySequence(Qt::CTRL | Qt::Key_E), [this] { mTimeline->zoomToSelection(); });
+    mToolBar->addSeparator();
+    mSnap = mToolBar->addAction(QIcon::fromTheme(QStringLiteral("snap-orthogonal")), tr("Snap to Frames"));
+    mSnap->setCheckable(true);
+    mSnap->setToolTip(tr("Put new and moved boundaries on video frame starts"));
+    mSnap->setChecked(QSettings().value(QStringLiteral("labelling/snapToFrames"), true).toBool());
+    connect(mSnap, &QAction::toggled, this, [this](bool on) {
+        QSettings().setValue(QStringLiteral("labelling/snapToFrames"), on);
+        if (mTimeline)
+            mTimeline->setSnapToFrames(on);
+    });
+    mDocumentActions << mSnap;
+    mToolBar->addSeparator();
+    add(QStringLiteral("document-export"), tr("Export Labels..."), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E),
+        [this] { exportLabels(); });
+
+    connect(mPlayback, &Playback::frameChanged, this, [this](const QImage &img, std::int64_t frame) {
+        if (mVideo)
+            mVideo->setFrame(img, frame, mPlayback->fps().frameToSeconds(frame));
+    });
+    connect(mPlayback, &Playback::playingChanged, this, [this](bool playing) {
+        mPlay->setIcon(QIcon::fromTheme(playing ? QStringLiteral("media-playback-pause") : QStringLiteral("media-playback-start")));
+        if (playing && !mPlayback->audioStatus().isEmpty())
+            emit statusMessage(mPlayback->audioStatus());
+    });
+    connect(mPlayback, &Playback::mediaError, this, &Editor::statusMessage);
+    keepWidgets({mToolBar, mSplitter});
+    setDocument(nullptr);
+}
+
+LabellingEditor::~LabellingEditor() = default;
+
+QString LabellingEditor::name() const
+{
+    return tr("Labelling");
+}
+
+QWidget *LabellingEditor::widget() const
+{
+    return mSplitter;
+}
+
+QList<QToolBar *> LabellingEditor::toolBars() const
+{
+    return {mToolBar};
+}
+
+void LabellingEditor::setDocument(ProjectDocument *document)
+{
+    for (const auto &c : std::as_const(mConnections))
+        disconnect(c);
+    mConnections.clear();
+    mPlayback->unload();
+    delete mTimeline;
+    delete mVideo;
+    mTimeline = nullptr;
+    mVideo = new VideoView(mSplitter);
+    mSplitter->addWidget(mVideo);
+    mDocument = document;
+    for (QAction *a : std::as_const(mDocumentActions))
+        a->setEnabled(document != nullptr);
+    mUtteranceBox->setEnabled(document != nullptr);
+    if (!document) {
+        mVideo->setPlaceholder(tr("No project is open."));
+        mUtteranceBox->clear();
+        return;
+    }
+    mTimeline = new TimelineView(document, mPlayback, mSplitter);
+    mTimeline->setSnapToFrames(mSnap->isChecked());
+    mSplitter->addWidget(mTimeline);
+    mSplitter->setStretchFactor(0, 3);
+    mSplitter->setStretchFactor(1, 2);
+    connect(mTimeline, &TimelineView::message, this, &Editor::statusMessage);
+    connect(mTimeline, &TimelineView::playRequested, this, [this](double from, double to) {
+        mPlayback->play(from, to);
+    });
+    mConnections << connect(document, &ProjectDocument::currentUtteranceChanged, this, &LabellingEditor::showUtterance);
+    mConnections << connect(document, &ProjectDocument::utterancesChanged, this, &LabellingEditor::fillUtteranceBox);
+    mConnections << connect(document, &ProjectDocument::selectionChanged, this, [this] {
+        // Scrubbing: the picture follows the cursor while nothing plays.
+        if (mDocument && !mPlayback->isPlaying())
+            mPlayback->seek(mDocument->selection().cursor);
+    });
+    fillUtteranceBox();
+    showUtterance(document->currentUtterance());
+}
+
+void LabellingEditor::fillUtteranceBox()
+{
+    mUtteranceBox->clear();
+    if (!mDocument)
+        return;
+    for (const UtteranceSummary &u : mDocument->utterances())
+        mUtteranceBox->addItem(toQString(u.name), QVariant::fromValue(qint64(u.id)));
+    mUtteranceBox->setCurrentIndex(mUtteranceBox->findData(QVariant::fromValue(qint64(mDocument->currentUtterance()))));
+}
+
+void LabellingEditor::showUtterance(std::int64_t id)
+{
+    mUtteranceBox->setCurrentIndex(mUtteranceBox->findData(QVariant::fromValue(qint64(id))));
+    const Utterance *u = (mDocument && id) ? mDocument->utterance(id) : nullptr;
+    if (!u) {
+        mPlayback->unload();
+        mVideo->setPlaceholder(tr("The project has no utterances yet. Import some in the corpus editor."));
+        if (mTimeline)
+            mTimeline->showUtterance(0);
+        return;
+    }
+    mVideo->setPlaceholder(u->videoPath.empty() ? tr("This utterance has no video.") : tr("Loading video..."));
+    mPlayback->load(*u);
+    if (!mPlayback->hasVideo() && !u->videoPath.empty())
+        mVideo->setPlaceholder(tr("The video %1 cannot be shown.").arg(toQString(u->videoPath)));
+    mTimeline->showUtterance(id);
+    const QImage first = mPlayback->frameAt(0);
+    if (!first.isNull())
+        mVideo->setFrame(first, 0, 0.0);
+}
+
+void LabellingEditor::deactivate()
+{
+    mPlayback->pause();
+}
+
+void LabellingEditor::togglePlay()
+{
+    if (!mDocument)
+        return;
+    if (mPlayback->isPlaying()) {
+        mPlayback->pause();
+        LabelSelection sel = mDocument->selection();
+        sel.cursor = mPlayback->position();
+        mDocument->setSelection(sel);
+        return;
+    }
+    mPlayback->play(mDocument->selection().cursor);
+}
+
+void LabellingEditor::stepFrames(int frames)
+{
+    if (!mDocument || !mDocument->utterance(mDocument->currentUtterance()))
+        return;
+    mPlayback->pause();
+    const TimeBase fps = mDocument->utterance(mDocument->currentUtterance())->fps;
+    LabelSelection sel = mDocument->selection();
+    const std::int64_t frame = std::max<std::int64_t>(0, fps.nearestFrame(sel.cursor) + frames);
+    sel.cursor = std::min(fps.frameToSeconds(frame), mPlayback->duration());
+    mDocument->setSelection(sel);
+}
+
+void LabellingEditor::exportLabels()
+{
+    if (!mDocument)
+        return;
+    const Utterance *u = mDocument->utterance(mDocument->currentUtterance());
+    if (!u)
+        return;
+    QSettings settings;
+    const QString dir = settings.value(QStringLiteral("labelling/exportFolder"), QFileInfo(mDocument->path()).absolutePath()).toString();
+    QString selectedFilter;
+    const QString path = QFileDialog::getSaveFileName(mSplitter, tr("Export Labels of %1").arg(toQString(u->name)),
+                                                      dir + QLatin1Char('/') + toQString(u->name) + QStringLiteral(".TextGrid"),
+                                                      mLabelIO->fileDialogFilter(true), &selectedFilter);
+    if (path.isEmpty())
+        return;
+    settings.setValue(QStringLiteral("labelling/exportFolder"), QFileInfo(path).absolutePath());
+    QString error;
+    const QString media = toQString(u->videoPath.empty() ? u->audioPath : u->videoPath);
+    if (!mLabelIO->write(path, QString(), u->tiers, QString(), toQString(u->name), media, &error))
+        QMessageBox::warning(mSplitter, tr("Export Labels"), error);
+    else
+        emit statusMessage(tr("Wrote %1").arg(path));
+}
+
+} // namespace dv

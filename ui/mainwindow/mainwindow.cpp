@@ -1,0 +1,311 @@
+#include "mainwindow.h"
+
+#include "document/projectdocument.h"
+#include "dv/plugin/labelio.h"
+#include "dv/plugin/pluginmanager.h"
+#include "editors/corpuseditor.h"
+#include "editors/labellingeditor.h"
+#include "recentfiles.h"
+
+#include <QActionGroup>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QSettings>
+#include <QStackedWidget>
+#include <QStatusBar>
+#include <QToolBar>
+#include <QUndoGroup>
+#include <QUndoStack>
+#include <QUndoView>
+
+// The ui library is static: its resources must be registered by hand, at global scope.
+static void initUiResources()
+{
+    Q_INIT_RESOURCE(ui);
+}
+
+namespace dv {
+
+MainWindow::MainWindow(PluginManager *plugins, QWidget *parent)
+    : QMainWindow(parent)
+    , mLabelIO(std::make_unique<LabelIO>(plugins))
+    , mStack(new QStackedWidget(this))
+    , mUndoGroup(new QUndoGroup(this))
+    , mUndoView(new QUndoView(mUndoGroup))
+    , mEditorActions(new QActionGroup(this))
+    , mCorpus(new CorpusEditor(mLabelIO.get(), this))
+    , mLabelling(new LabellingEditor(mLabelIO.get(), this))
+{
+    initUiResources();
+    setObjectName(QStringLiteral("mainWindow"));
+    setCentralWidget(mStack);
+    setWindowIcon(QIcon(QStringLiteral(":/dvstudio/icons/dvstudio.svg")));
+    mEditors = {mCorpus, mLabelling};
+    for (Editor *e : mEditors) {
+        mStack->addWidget(e->widget());
+        for (QToolBar *tb : e->toolBars()) {
+            addToolBar(tb);
+            tb->hide();
+        }
+        for (QDockWidget *d : e->dockWidgets()) {
+            addDockWidget(Qt::RightDockWidgetArea, d);
+            d->hide();
+        }
+        connect(e, &Editor::switchRequested, this, &MainWindow::showEditor);
+        connect(e, &Editor::statusMessage, this, [this](const QString &text) { statusBar()->showMessage(text, 8000); });
+    }
+
+    auto *history = new QDockWidget(tr("History"), this);
+    history->setObjectName(QStringLiteral("historyDock"));
+    mUndoView->setEmptyLabel(tr("<nothing done>"));
+    history->setWidget(mUndoView);
+    addDockWidget(Qt::RightDockWidgetArea, history);
+    resizeDocks({history}, {230}, Qt::Horizontal);
+
+    createMenus();
+    statusBar()->showMessage(tr("Ready"));
+
+    QSettings settings;
+    resize(1280, 820);
+    restoreGeometry(settings.value(QStringLiteral("mainWindow/geometry")).toByteArray());
+    restoreState(settings.value(QStringLiteral("mainWindow/state")).toByteArray());
+    setDocument(nullptr);
+    showEditor(QStringLiteral("corpus"));
+    if (plugins && !plugins->problems().isEmpty())
+        statusBar()->showMessage(tr("Some plugins were not loaded: %1").arg(plugins->problems().join(QStringLiteral("; "))));
+}
+
+MainWindow::~MainWindow()
+{
+    // Editors and the undo group hold pointers into the document; let them go first.
+    setDocument(nullptr);
+}
+
+void MainWindow::createMenus()
+{
+    QMenu *file = menuBar()->addMenu(tr("&File"));
+    QAction *newAct = file->addAction(QIcon::fromTheme(QStringLiteral("document-new")), tr("&New Project..."),
+                                      this, &MainWindow::chooseAndCreate);
+    newAct->setShortcut(QKeySequence::New);
+    QAction *openAct = file->addAction(QIcon::fromTheme(QStringLiteral("document-open")), tr("&Open Project..."),
+                                       this, &MainWindow::chooseAndOpen);
+    openAct->setShortcut(QKeySequence::Open);
+    QMenu *recent = file->addMenu(tr("Open &Recent"));
+    mRecent = new RecentFiles(recent, this);
+    connect(mRecent, &RecentFiles::openRequested, this, &MainWindow::openProject);
+    file->addSeparator();
+    QAction *import = file->addAction(QIcon::fromTheme(QStringLiteral("document-import")), tr("&Import..."), this, [this] {
+        showEditor(QStringLiteral("corpus"));
+        mCorpus->importFiles();
+    });
+    import->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_I));
+    mProjectActions << import;
+    file->addSeparator();
+    QAction *close = file->addAction(tr("&Close Project"), this, &MainWindow::closeProject);
+    close->setShortcut(QKeySequence::Close);
+    mProjectActions << close;
+    QAction *quit = file->addAction(QIcon::fromTheme(QStringLiteral("application-exit")), tr("&Quit"), this, &QWidget::close);
+    quit->setShortcut(QKeySequence::Quit);
+    quit->setMenuRole(QAction::QuitRole);
+
+    QMenu *edit = menuBar()->addMenu(tr("&Edit"));
+    QAction *undo = mUndoGroup->createUndoAction(this, tr("&Undo"));
+    undo->setShortcut(QKeySequence::Undo);
+    undo->setIcon(QIcon::fromTheme(QStringLiteral("edit-undo")));
+    QAction *redo = mUndoGroup->createRedoAction(this, tr("&Redo"));
+    // The platform's redo keys, plus both common ones whatever the platform says.
+    QList<QKeySequence> redoKeys = QKeySequence::keyBindings(QKeySequence::Redo);
+    for (const QKeySequence &k : {QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(Qt::CTRL | Qt::Key_Y)}) {
+        if (!redoKeys.contains(k))
+            redoKeys << k;
+    }
+    redo->setShortcuts(redoKeys);
+    redo->setIcon(QIcon::fromTheme(QStringLiteral("edit-redo")));
+    edit->addAction(undo);
+    edit->addAction(redo);
+
+    QMenu *view = menuBar()->addMenu(tr("&View"));
+    auto *editorBar = new QToolBar(tr("Editors"), this);
+    editorBar->setObjectName(QStringLiteral("editorsToolBar"));
+    editorBar->setToolButtonStyle(Qt::ToolButtonTextOnly);
+    editorBar->setMovable(false);
+    // The editors sit down the left edge, like modes: the editor's own toolbars get the top.
+    addToolBar(Qt::LeftToolBarArea, editorBar);
+    int n = 0;
+    for (Editor *e : mEditors) {
+        QAction *a = mEditorActions->addAction(e->name());
+        a->setCheckable(true);
+        a->setData(e->id());
+        a->setShortcut(QKeySequence(Qt::CTRL | (Qt::Key_1 + n++)));
+        a->setToolTip(tr("%1 editor (%2)").arg(e->name(), a->shortcut().toString(QKeySequence::NativeText)));
+        connect(a, &QAction::triggered, this, [this, e] { showEditor(e->id()); });
+        view->addAction(a);
+        editorBar->addAction(a);
+    }
+    view->addSeparator();
+    for (QDockWidget *d : findChildren<QDockWidget *>())
+        view->addAction(d->toggleViewAction());
+
+    QMenu *help = menuBar()->addMenu(tr("&Help"));
+    help->addAction(tr("&About DV Studio"), this, &MainWindow::about)->setMenuRole(QAction::AboutRole);
+    help->addAction(tr("About &Qt"), qApp, &QApplication::aboutQt)->setMenuRole(QAction::AboutQtRole);
+}
+
+Editor *MainWindow::editor(const QString &id) const
+{
+    for (Editor *e : mEditors) {
+        if (e->id() == id)
+            return e;
+    }
+    return nullptr;
+}
+
+void MainWindow::showEditor(const QString &id)
+{
+    Editor *next = editor(id);
+    if (!next || next == mCurrent)
+        return;
+    if (mCurrent) {
+        mCurrent->deactivate();
+        for (QToolBar *tb : mCurrent->toolBars())
+            tb->hide();
+        for (QDockWidget *d : mCurrent->dockWidgets())
+            d->hide();
+    }
+    mCurrent = next;
+    mStack->setCurrentWidget(next->widget());
+    for (QToolBar *tb : next->toolBars())
+        tb->show();
+    for (QDockWidget *d : next->dockWidgets())
+        d->show();
+    for (QAction *a : mEditorActions->actions())
+        a->setChecked(a->data().toString() == id);
+    next->activate();
+    next->widget()->setFocus();
+    QSettings().setValue(QStringLiteral("mainWindow/editor"), id);
+}
+
+void MainWindow::setDocument(std::unique_ptr<ProjectDocument> document)
+{
+    for (Editor *e : mEditors)
+        e->setDocument(nullptr);
+    if (mDocument)
+        mUndoGroup->removeStack(mDocument->undoStack());
+    mDocument = std::move(document);
+    if (mDocument) {
+        mUndoGroup->addStack(mDocument->undoStack());
+        mUndoGroup->setActiveStack(mDocument->undoStack());
+        connect(mDocument.get(), &ProjectDocument::errorOccurred, this,
+                [this](const QString &message) { reportError(tr("Project"), message); });
+        connect(mDocument->undoStack(), &QUndoStack::indexChanged, this, &MainWindow::updateTitle);
+    }
+    for (Editor *e : mEditors)
+        e->setDocument(mDocument.get());
+    for (QAction *a : std::as_const(mProjectActions))
+        a->setEnabled(mDocument != nullptr);
+    updateTitle();
+}
+
+bool MainWindow::openProject(const QString &path)
+{
+    QString error;
+    auto doc = ProjectDocument::open(path, &error);
+    if (!doc) {
+        reportError(tr("Open Project"), error);
+        return false;
+    }
+    setDocument(std::move(doc));
+    mRecent->add(path);
+    statusBar()->showMessage(tr("Opened %1").arg(QDir::toNativeSeparators(mDocument->path())), 5000);
+    const QString last = QSettings().value(QStringLiteral("mainWindow/editor"), QStringLiteral("corpus")).toString();
+    showEditor(mDocument->utterances().empty() ? QStringLiteral("corpus") : last);
+    return true;
+}
+
+bool MainWindow::newProject(const QString &path)
+{
+    QString error;
+    auto doc = ProjectDocument::create(path, &error);
+    if (!doc) {
+        reportError(tr("New Project"), error);
+        return false;
+    }
+    setDocument(std::move(doc));
+    mRecent->add(path);
+    showEditor(QStringLiteral("corpus"));
+    return true;
+}
+
+void MainWindow::closeProject()
+{
+    setDocument(nullptr);
+    showEditor(QStringLiteral("corpus"));
+}
+
+void MainWindow::chooseAndOpen()
+{
+    QSettings settings;
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open Project"),
+                                                      settings.value(QStringLiteral("project/lastFolder")).toString(),
+                                                      tr("DV Studio projects (*.dvproj);;All files (*)"));
+    if (path.isEmpty())
+        return;
+    settings.setValue(QStringLiteral("project/lastFolder"), QFileInfo(path).absolutePath());
+    openProject(path);
+}
+
+void MainWindow::chooseAndCreate()
+{
+    QSettings settings;
+    QString path = QFileDialog::getSaveFileName(this, tr("New Project"),
+                                                settings.value(QStringLiteral("project/lastFolder")).toString(),
+                                                tr("DV Studio projects (*.dvproj)"), nullptr,
+                                                QFileDialog::DontConfirmOverwrite);
+    if (path.isEmpty())
+        return;
+    if (QFileInfo(path).suffix().isEmpty())
+        path += QStringLiteral(".dvproj");
+    settings.setValue(QStringLiteral("project/lastFolder"), QFileInfo(path).absolutePath());
+    newProject(path);
+}
+
+void MainWindow::updateTitle()
+{
+    if (!mDocument) {
+        setWindowTitle(tr("DV Studio"));
+        return;
+    }
+    setWindowTitle(tr("%1 — DV Studio").arg(mDocument->displayName()));
+}
+
+void MainWindow::reportError(const QString &title, const QString &message)
+{
+    statusBar()->showMessage(message, 15000);
+    if (!qEnvironmentVariableIsSet("DV_NO_MODAL_DIALOGS"))
+        QMessageBox::warning(this, title, message);
+}
+
+void MainWindow::about()
+{
+    QMessageBox::about(this, tr("About DV Studio"),
+                       tr("<h3>DV Studio %1</h3><p>Dynamic visemes from speech video, and speech animation from "
+                          "dynamic visemes, after Taylor, Mahler, Theobald and Matthews, <i>Dynamic Units of Visual "
+                          "Speech</i> (SCA 2012).</p>")
+                           .arg(QApplication::applicationVersion()));
+}
+
+void MainWindow::closeEvent(QCloseEvent *event)
+{
+    QSettings settings;
+    settings.setValue(QStringLiteral("mainWindow/geometry"), saveGeometry());
+    settings.setValue(QStringLiteral("mainWindow/state"), saveState());
+    // Every edit is already in the project file; nothing to save.
+    event->accept();
+}
+
+} // namespace dv

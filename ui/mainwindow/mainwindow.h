@@ -1,0 +1,73 @@
+#pragma once
+// The main window: a shell that holds the open project, the editors (one per kind of
+// work), the undo history and the menus. The editors do the work.
+
+#include <QMainWindow>
+
+#include <memory>
+#include <vector>
+
+class QActionGroup;
+class QStackedWidget;
+class QUndoGroup;
+class QUndoView;
+
+namespace dv {
+
+class CorpusEditor;
+class Editor;
+class LabelIO;
+class LabellingEditor;
+class PluginManager;
+class ProjectDocument;
+class RecentFiles;
+
+class MainWindow : public QMainWindow
+{
+    Q_OBJECT
+
+public:
+    // `plugins` must outlive the window.
+    explicit MainWindow(PluginManager *plugins, QWidget *parent = nullptr);
+    ~MainWindow() override;
+
+    // Opens a project; on failure tells the user and returns false (the file is untouched).
+    bool openProject(const QString &path);
+    bool newProject(const QString &path);
+    void closeProject();
+
+    ProjectDocument *document() const { return mDocument.get(); }
+    Editor *currentEditor() const { return mCurrent; }
+    Editor *editor(const QString &id) const;
+    void showEditor(const QString &id);
+    CorpusEditor *corpusEditor() const { return mCorpus; }
+    LabellingEditor *labellingEditor() const { return mLabelling; }
+    QUndoGroup *undoGroup() const { return mUndoGroup; }
+
+protected:
+    void closeEvent(QCloseEvent *event) override;
+
+private:
+    void createMenus();
+    void chooseAndOpen();
+    void chooseAndCreate();
+    void setDocument(std::unique_ptr<ProjectDocument> document);
+    void updateTitle();
+    void reportError(const QString &title, const QString &message);
+    void about();
+
+    std::unique_ptr<LabelIO> mLabelIO;
+    std::unique_ptr<ProjectDocument> mDocument;
+    QStackedWidget *mStack;
+    QUndoGroup *mUndoGroup;
+    QUndoView *mUndoView;
+    QActionGroup *mEditorActions;
+    CorpusEditor *mCorpus;
+    LabellingEditor *mLabelling;
+    std::vector<Editor *> mEditors;
+    Editor *mCurrent = nullptr;
+    RecentFiles *mRecent = nullptr;
+    QList<QAction *> mProjectActions;
+};
+
+} // namespace dv

@@ -1,0 +1,122 @@
+#include "utterancetablemodel.h"
+
+#include "document/projectdocument.h"
+#include "dv/plugin/qtconvert.h"
+
+#include <QFileInfo>
+
+namespace dv {
+
+UtteranceTableModel::UtteranceTableModel(ProjectDocument *document, QObject *parent)
+    : QAbstractTableModel(parent)
+    , mDocument(document)
+{
+    connect(document, &ProjectDocument::utterancesChanged, this, [this] {
+        beginResetModel();
+        endResetModel();
+    });
+    connect(document, &ProjectDocument::tierChanged, this, [this](std::int64_t id, int) { onTierChanged(id); });
+}
+
+int UtteranceTableModel::rowCount(const QModelIndex &parent) const
+{
+    return parent.isValid() ? 0 : int(mDocument->utterances().size());
+}
+
+int UtteranceTableModel::columnCount(const QModelIndex &parent) const
+{
+    return parent.isValid() ? 0 : ColumnCount;
+}
+
+std::int64_t UtteranceTableModel::idAt(int row) const
+{
+    const auto &list = mDocument->utterances();
+    return row >= 0 && row < int(list.size()) ? list[std::size_t(row)].id : 0;
+}
+
+int UtteranceTableModel::rowOf(std::int64_t id) const
+{
+    const auto &list = mDocument->utterances();
+    for (std::size_t i = 0; i < list.size(); ++i) {
+        if (list[i].id == id)
+            return int(i);
+    }
+    return -1;
+}
+
+QVariant UtteranceTableModel::data(const QModelIndex &index, int role) const
+{
+    if (!index.isValid() || index.row() >= int(mDocument->utterances().size()))
+        return {};
+    const UtteranceSummary &u = mDocument->utterances()[std::size_t(index.row())];
+    if (role == IdRole)
+        return QVariant::fromValue(qint64(u.id));
+    if (role == Qt::TextAlignmentRole && index.column() != Name && index.column() != Status)
+        return int(Qt::AlignRight | Qt::AlignVCenter);
+    if (role == Qt::ToolTipRole && index.column() == Name) {
+        QStringList lines;
+        lines << toQString(u.name);
+        if (!u.videoPath.empty())
+            lines << tr("Video: %1").arg(toQString(u.videoPath));
+        if (!u.audioPath.empty())
+            lines << tr("Audio: %1").arg(toQString(u.audioPath));
+        if (u.synthetic)
+            lines << tr("Synthetic: made by the sample-corpus generator");
+        return lines.join(QLatin1Char('\n'));
+    }
+    if (role != Qt::DisplayRole)
+        return {};
+    switch (index.column()) {
+    case Name:
+        return toQString(u.name);
+    case Duration:
+        return tr("%1 s").arg(u.duration, 0, 'f', 2);
+    case Frames:
+        return u.videoPath.empty() ? tr("no video") : QString::number(u.frameCount);
+    case FrameRate:
+        return u.videoPath.empty() ? QString() : toQString(u.fps.describe());
+    case Words:
+        return u.wordCount;
+    case Phones:
+        return u.phoneCount;
+    case Status:
+        if (u.tierCount == 0)
+            return tr("no labels");
+        if (u.phoneCount == 0)
+            return tr("no phones tier");
+        return u.synthetic ? tr("labelled (synthetic)") : tr("labelled");
+    }
+    return {};
+}
+
+QVariant UtteranceTableModel::headerData(int section, Qt::Orientation orientation, int role) const
+{
+    if (orientation != Qt::Horizontal || role != Qt::DisplayRole)
+        return QAbstractTableModel::headerData(section, orientation, role);
+    switch (section) {
+    case Name:
+        return tr("Utterance");
+    case Duration:
+        return tr("Duration");
+    case Frames:
+        return tr("Frames");
+    case FrameRate:
+        return tr("Frame rate");
+    case Words:
+        return tr("Words");
+    case Phones:
+        return tr("Phones");
+    case Status:
+        return tr("Annotation");
+    }
+    return {};
+}
+
+void UtteranceTableModel::onTierChanged(std::int64_t id)
+{
+    const int row = rowOf(id);
+    if (row >= 0)
+        emit dataChanged(index(row, 0), index(row, ColumnCount - 1));
+}
+
+} // namespace dv
