@@ -2,7 +2,8 @@
 #   cmake --build <dir> --target update_translations   refresh the .ts files from the sources
 #   (the .qm files are built with everything else and installed)
 
-set(DV_TS_FILES ${CMAKE_CURRENT_SOURCE_DIR}/dvstudio_de.ts)
+# dvstudio_en.ts carries only the English plural forms of "%n" strings.
+set(DV_TS_FILES ${CMAKE_CURRENT_SOURCE_DIR}/dvstudio_de.ts ${CMAKE_CURRENT_SOURCE_DIR}/dvstudio_en.ts)
 
 file(GLOB_RECURSE DV_TRANSLATED_SOURCES CONFIGURE_DEPENDS
   ${PROJECT_SOURCE_DIR}/ui/*.cpp ${PROJECT_SOURCE_DIR}/ui/*.h

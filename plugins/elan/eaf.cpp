@@ -33,8 +33,8 @@ struct Annotation
 {
     QString id;
     QString slot1, slot2; // alignable
-    QString ref;          // reference annotation: the parent's id
-    QString previous;     // symbolic subdivision chain
+    QString ref; // reference annotation: the parent's id
+    QString previous; // symbolic subdivision chain
     QString value;
     qint64 line = 0;
 };
@@ -53,8 +53,7 @@ public:
     Reader(const QByteArray &xml, const QString &fileName)
         : mXml(xml)
         , mFile(fileName)
-    {
-    }
+    { }
 
     bool read(TierSet *out, QString *error)
     {
@@ -93,7 +92,8 @@ private:
             if (name == QLatin1String("HEADER")) {
                 const QString units = mXml.attributes().value(QLatin1String("TIME_UNITS")).toString();
                 if (!units.isEmpty() && units != QLatin1String("milliseconds"))
-                    return fail(mXml.lineNumber(), Tr::tr("time units \"%1\" are not supported (only milliseconds)").arg(units));
+                    return fail(mXml.lineNumber(),
+                                Tr::tr("time units \"%1\" are not supported (only milliseconds)").arg(units));
                 mXml.skipCurrentElement();
             } else if (name == QLatin1String("TIME_ORDER")) {
                 while (mXml.readNextStartElement()) {
@@ -111,9 +111,10 @@ private:
                         bool ok = false;
                         const qint64 v = attrs.value(QLatin1String("TIME_VALUE")).toLongLong(&ok);
                         if (!ok || v < 0)
-                            return fail(mXml.lineNumber(), Tr::tr("TIME_VALUE \"%1\" of time slot %2 is not a whole "
-                                                                  "number of milliseconds")
-                                                               .arg(attrs.value(QLatin1String("TIME_VALUE")).toString(), id));
+                            return fail(mXml.lineNumber(),
+                                        Tr::tr("TIME_VALUE \"%1\" of time slot %2 is not a whole "
+                                               "number of milliseconds")
+                                            .arg(attrs.value(QLatin1String("TIME_VALUE")).toString(), id));
                         slot.ms = v;
                     }
                     mSlots.insert(id, slot);
@@ -183,7 +184,8 @@ private:
     bool resolveSlots()
     {
         QList<QString> ids = mSlots.keys();
-        std::sort(ids.begin(), ids.end(), [&](const QString &a, const QString &b) { return mSlots[a].order < mSlots[b].order; });
+        std::sort(ids.begin(), ids.end(),
+                  [&](const QString &a, const QString &b) { return mSlots[a].order < mSlots[b].order; });
         for (int i = 0; i < ids.size(); ++i) {
             if (mSlots[ids[i]].ms)
                 continue;
@@ -216,9 +218,11 @@ private:
             const auto s1 = mSlots.constFind(a.slot1);
             const auto s2 = mSlots.constFind(a.slot2);
             if (s1 == mSlots.cend())
-                return fail(a.line, Tr::tr("annotation %1 refers to time slot %2, which does not exist").arg(a.id, a.slot1));
+                return fail(a.line,
+                            Tr::tr("annotation %1 refers to time slot %2, which does not exist").arg(a.id, a.slot1));
             if (s2 == mSlots.cend())
-                return fail(a.line, Tr::tr("annotation %1 refers to time slot %2, which does not exist").arg(a.id, a.slot2));
+                return fail(a.line,
+                            Tr::tr("annotation %1 refers to time slot %2, which does not exist").arg(a.id, a.slot2));
             *start = *s1->ms;
             *end = *s2->ms;
             return true;
@@ -269,13 +273,15 @@ private:
                     }
                 }
                 if (e <= s)
-                    return fail(a.line, Tr::tr("annotation %1 on tier \"%2\" ends (%3 ms) before or where it starts (%4 ms)")
-                                            .arg(a.id, t.id)
-                                            .arg(e)
-                                            .arg(s));
+                    return fail(a.line,
+                                Tr::tr("annotation %1 on tier \"%2\" ends (%3 ms) before or where it starts (%4 ms)")
+                                    .arg(a.id, t.id)
+                                    .arg(e)
+                                    .arg(s));
                 spans << Span{s, e, a.value, a.line};
             }
-            std::stable_sort(spans.begin(), spans.end(), [](const Span &x, const Span &y) { return x.start < y.start; });
+            std::stable_sort(spans.begin(), spans.end(),
+                             [](const Span &x, const Span &y) { return x.start < y.start; });
             std::vector<Interval> intervals;
             qint64 previousEnd = 0;
             for (const Span &sp : std::as_const(spans)) {
@@ -325,7 +331,8 @@ QByteArray format(const TierSet &set, const QString &mediaPath)
     w.writeAttribute(QStringLiteral("FORMAT"), QStringLiteral("3.0"));
     w.writeAttribute(QStringLiteral("VERSION"), QStringLiteral("3.0"));
     w.writeNamespace(QStringLiteral("http://www.w3.org/2001/XMLSchema-instance"), QStringLiteral("xsi"));
-    w.writeAttribute(QStringLiteral("http://www.w3.org/2001/XMLSchema-instance"), QStringLiteral("noNamespaceSchemaLocation"),
+    w.writeAttribute(QStringLiteral("http://www.w3.org/2001/XMLSchema-instance"),
+                     QStringLiteral("noNamespaceSchemaLocation"),
                      QStringLiteral("http://www.mpi.nl/tools/elan/EAFv3.0.xsd"));
 
     w.writeStartElement(QStringLiteral("HEADER"));
@@ -397,8 +404,10 @@ QByteArray format(const TierSet &set, const QString &mediaPath)
     w.writeAttribute(QStringLiteral("LINGUISTIC_TYPE_ID"), QStringLiteral("default-lt"));
     w.writeAttribute(QStringLiteral("TIME_ALIGNABLE"), QStringLiteral("true"));
     w.writeEmptyElement(QStringLiteral("CONSTRAINT"));
-    w.writeAttribute(QStringLiteral("DESCRIPTION"),
-                     QStringLiteral("Time subdivision of parent annotation's time interval, no time gaps allowed within this interval"));
+    w.writeAttribute(
+        QStringLiteral("DESCRIPTION"),
+        QStringLiteral(
+            "Time subdivision of parent annotation's time interval, no time gaps allowed within this interval"));
     w.writeAttribute(QStringLiteral("STEREOTYPE"), QStringLiteral("Time_Subdivision"));
     w.writeEndElement();
     w.writeEndDocument();

@@ -102,9 +102,10 @@ dv::ProgressCallback Invocation::progress()
         QString label = QString::fromUtf8(step.data(), qsizetype(step.size()));
         if (label.size() > 36)
             label = label.left(35) + QChar(0x2026);
-        const QString line = QStringLiteral("\r%1% [%2%3] %4")
-                                 .arg(int(fraction * 100), 3)
-                                 .arg(QString(filled, QLatin1Char('#')), QString(kWidth - filled, QLatin1Char(' ')), label);
+        const QString line
+            = QStringLiteral("\r%1% [%2%3] %4")
+                  .arg(int(fraction * 100), 3)
+                  .arg(QString(filled, QLatin1Char('#')), QString(kWidth - filled, QLatin1Char(' ')), label);
         mErr << line.leftJustified(80) << Qt::flush;
         mBarDrawn = true;
         return true;
@@ -122,8 +123,7 @@ void Invocation::endProgress()
 Cli::Cli()
     : mOut(stdout)
     , mErr(stderr)
-{
-}
+{ }
 
 void Cli::add(Command command)
 {
@@ -167,9 +167,11 @@ void Cli::printCommandHelp(const Command &c, QTextStream &s) const
     int width = 0;
     for (const Option &o : c.options)
         width = std::max(width, int(optionLabel(o).size()));
+    // Option help wraps at 80 columns, hanging under its first line.
+    const int indent = width + 4;
     for (const Option &o : c.options) {
         const QString label = QStringLiteral("  ") + optionLabel(o).leftJustified(width + 2);
-        s << label << o.help << '\n';
+        s << label << wrap(o.help, indent).mid(indent);
     }
 }
 

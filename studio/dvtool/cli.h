@@ -27,10 +27,10 @@ enum ExitCode { Success = 0, Failure = 1, UsageError = 2, Interrupted = 130 };
 
 struct Option
 {
-    QString name;      // long name without dashes: "format"
-    QChar shortName;   // or QChar() for none
+    QString name; // long name without dashes: "format"
+    QChar shortName; // or QChar() for none
     QString valueName; // "FILE"; empty for a flag
-    QString help;      // one line, translated
+    QString help; // one line, translated
 };
 
 class Invocation;
@@ -38,8 +38,8 @@ class Invocation;
 struct Command
 {
     QString name;
-    QString summary;     // one line for the command list
-    QString usage;       // arguments after the command name: "PROJECT [FILE...]"
+    QString summary; // one line for the command list
+    QString usage; // arguments after the command name: "PROJECT [FILE...]"
     QString description; // paragraphs for --help
     QList<Option> options;
     int minArgs = 0;
@@ -55,8 +55,7 @@ public:
         : mCommand(command)
         , mOut(out)
         , mErr(err)
-    {
-    }
+    { }
 
     const Command &command() const { return mCommand; }
     const QStringList &args() const { return mArgs; }

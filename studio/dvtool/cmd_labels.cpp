@@ -43,7 +43,8 @@ int runLabels(Invocation &inv)
             known = d.canWrite;
     }
     if (!known)
-        return inv.usageError(Tr::tr("unknown format '%1' (known: %2)").arg(format, writable.join(QStringLiteral(", "))));
+        return inv.usageError(
+            Tr::tr("unknown format '%1' (known: %2)").arg(format, writable.join(QStringLiteral(", "))));
 
     try {
         auto project = dv::Project::open(dv::toPath(projectPath), dv::OpenMode::ReadOnly);
@@ -79,7 +80,8 @@ int runFormats(Invocation &inv)
         for (const QString &e : d.extensions)
             ext << QStringLiteral(".") + e;
         inv.out() << QStringLiteral("%1 %2 %3 %4\n")
-                         .arg(d.id.leftJustified(9), d.name.leftJustified(30), ext.join(QStringLiteral(" ")).leftJustified(16),
+                         .arg(d.id.leftJustified(9), d.name.leftJustified(30),
+                              ext.join(QStringLiteral(" ")).leftJustified(16),
                               modes + (d.fromPlugin ? Tr::tr(" (plugin)") : QString()));
     }
     return Success;
@@ -107,19 +109,20 @@ int runPlugins(Invocation &inv)
 
 void registerLabelCommands(Cli &cli)
 {
-    cli.add({QStringLiteral("labels"),
-             Tr::tr("Export the labels of an utterance"),
-             QStringLiteral("PROJECT UTTERANCE"),
-             Tr::tr("Writes the tiers of UTTERANCE to FILE. TextGrid and ELAN files take every tier; the other "
-                    "formats hold one tier, the phones tier unless --tier says otherwise (the words tier for "
-                    ".wrd and .align). The file is replaced only once it has been written completely."),
-             {{QStringLiteral("format"), QLatin1Char('f'), QStringLiteral("FORMAT"),
-               Tr::tr("textgrid, phn, wrd, lab, mlf, segs, align, or a plugin's (default: by FILE's extension)")},
-              {QStringLiteral("out"), QLatin1Char('o'), QStringLiteral("FILE"), Tr::tr("The file to write (required)")},
-              {QStringLiteral("tier"), QChar(), QStringLiteral("NAME"), Tr::tr("The tier to write, for one-tier formats")}},
-             2,
-             2,
-             runLabels});
+    cli.add(
+        {QStringLiteral("labels"),
+         Tr::tr("Export the labels of an utterance"),
+         QStringLiteral("PROJECT UTTERANCE"),
+         Tr::tr("Writes the tiers of UTTERANCE to FILE. TextGrid and ELAN files take every tier; the other "
+                "formats hold one tier, the phones tier unless --tier says otherwise (the words tier for "
+                ".wrd and .align). The file is replaced only once it has been written completely."),
+         {{QStringLiteral("format"), QLatin1Char('f'), QStringLiteral("FORMAT"),
+           Tr::tr("textgrid, phn, wrd, lab, mlf, segs, align, or a plugin's (default: by FILE's extension)")},
+          {QStringLiteral("out"), QLatin1Char('o'), QStringLiteral("FILE"), Tr::tr("The file to write (required)")},
+          {QStringLiteral("tier"), QChar(), QStringLiteral("NAME"), Tr::tr("The tier to write, for one-tier formats")}},
+         2,
+         2,
+         runLabels});
     cli.add({QStringLiteral("formats"),
              Tr::tr("List the label formats this installation reads and writes"),
              QString(),

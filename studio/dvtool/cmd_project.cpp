@@ -3,6 +3,8 @@
 #include "cli.h"
 
 #include "dv/core/error.h"
+#include "dv/plugin/labelio.h"
+#include "dv/plugin/pluginmanager.h"
 #include "dv/plugin/qtconvert.h"
 #include "dv/store/importer.h"
 #include "dv/store/project.h"
@@ -54,12 +56,15 @@ int runImport(Invocation &inv)
     std::string why;
     if (!options.isValid(&why))
         return inv.usageError(dv::toQString(why));
+    dv::PluginManager plugins;
+    plugins.loadAll();
+    options.external = dv::LabelIO(&plugins).externalFormats();
 
     std::vector<dv::ImportSource> sources;
     QStringList warnings;
     try {
         if (inputs.size() == 1 && QFileInfo(inputs[0]).isDir()) {
-            const dv::ImportPlan plan = dv::planFolderImport(dv::toPath(inputs[0]));
+            const dv::ImportPlan plan = dv::planFolderImport(dv::toPath(inputs[0]), options.external);
             sources = plan.sources;
             for (const std::string &w : plan.warnings)
                 warnings << dv::toQString(w);
@@ -73,7 +78,7 @@ int runImport(Invocation &inv)
             std::vector<std::filesystem::path> files;
             for (const QString &in : inputs)
                 files.push_back(dv::toPath(in));
-            dv::ImportSource s = dv::sourceFromFiles(files);
+            dv::ImportSource s = dv::sourceFromFiles(files, options.external);
             if (inv.isSet(QStringLiteral("name")))
                 s.name = dv::toStdString(inv.value(QStringLiteral("name")));
             sources.push_back(std::move(s));
@@ -200,7 +205,8 @@ void registerProjectCommands(Cli &cli)
                     "HTK .lab/.mlf, Festival .segs, GRID .align. A .lab holding only words is taken as the "
                     "transcript. Each utterance is committed on its own: an interrupted import keeps what it "
                     "finished, and running it again imports the rest."),
-             {{QStringLiteral("name"), QChar(), QStringLiteral("NAME"), Tr::tr("Name of the utterance (one utterance only)")},
+             {{QStringLiteral("name"), QChar(), QStringLiteral("NAME"),
+               Tr::tr("Name of the utterance (one utterance only)")},
               {QStringLiteral("replace"), QChar(), {}, Tr::tr("Re-import utterances that are already in the project")},
               {QStringLiteral("require-labels"), QChar(), {}, Tr::tr("Fail for a video that has no label file")},
               {QStringLiteral("timit-rate"), QChar(), QStringLiteral("HZ"),

@@ -23,8 +23,8 @@ public:
     TempDir()
     {
         std::random_device rd;
-        mPath = std::filesystem::temp_directory_path() /
-                ("dvtest-" + std::to_string(::getpid()) + "-" + std::to_string(rd()));
+        mPath = std::filesystem::temp_directory_path()
+            / ("dvtest-" + std::to_string(::getpid()) + "-" + std::to_string(rd()));
         std::filesystem::create_directories(mPath);
     }
     ~TempDir()

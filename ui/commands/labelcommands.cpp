@@ -15,8 +15,7 @@ EditTier::EditTier(ProjectDocument *document, std::int64_t utterance, int tierIn
     , mTierIndex(tierIndex)
     , mBefore(std::move(before))
     , mAfter(std::move(after))
-{
-}
+{ }
 
 void EditTier::undo()
 {
@@ -31,14 +30,13 @@ void EditTier::redo()
     mFirstRedo = false;
 }
 
-MoveBoundary::MoveBoundary(ProjectDocument *document, std::int64_t utterance, int tierIndex, int boundary,
-                           int drag, Tier before, Tier after)
+MoveBoundary::MoveBoundary(ProjectDocument *document, std::int64_t utterance, int tierIndex, int boundary, int drag,
+                           Tier before, Tier after)
     : EditTier(document, utterance, tierIndex, std::move(before), std::move(after),
                QCoreApplication::translate("dv::MoveBoundary", "Move Boundary"))
     , mBoundary(boundary)
     , mDrag(drag)
-{
-}
+{ }
 
 int MoveBoundary::id() const
 {
@@ -59,21 +57,18 @@ bool MoveBoundary::mergeWith(const QUndoCommand *other)
 AddBoundary::AddBoundary(ProjectDocument *document, std::int64_t utterance, int tierIndex, Tier before, Tier after)
     : EditTier(document, utterance, tierIndex, std::move(before), std::move(after),
                QCoreApplication::translate("dv::AddBoundary", "Add Boundary"))
-{
-}
+{ }
 
 RemoveBoundary::RemoveBoundary(ProjectDocument *document, std::int64_t utterance, int tierIndex, Tier before,
                                Tier after)
     : EditTier(document, utterance, tierIndex, std::move(before), std::move(after),
                QCoreApplication::translate("dv::RemoveBoundary", "Remove Boundary"))
-{
-}
+{ }
 
 RenameInterval::RenameInterval(ProjectDocument *document, std::int64_t utterance, int tierIndex, Tier before,
                                Tier after)
     : EditTier(document, utterance, tierIndex, std::move(before), std::move(after),
                QCoreApplication::translate("dv::RenameInterval", "Rename Interval"))
-{
-}
+{ }
 
 } // namespace dv

@@ -37,8 +37,8 @@ protected:
 class MoveBoundary : public EditTier
 {
 public:
-    MoveBoundary(ProjectDocument *document, std::int64_t utterance, int tierIndex, int boundary, int drag,
-                 Tier before, Tier after);
+    MoveBoundary(ProjectDocument *document, std::int64_t utterance, int tierIndex, int boundary, int drag, Tier before,
+                 Tier after);
     int id() const override;
     bool mergeWith(const QUndoCommand *other) override;
 

@@ -80,8 +80,8 @@ ImportDialog::ImportDialog(ProjectDocument *document, const LabelIO *labelIO, QW
 void ImportDialog::chooseFolder()
 {
     QSettings settings;
-    const QString dir = QFileDialog::getExistingDirectory(this, tr("Import Folder"),
-                                                          settings.value(QStringLiteral("import/lastFolder")).toString());
+    const QString dir = QFileDialog::getExistingDirectory(
+        this, tr("Import Folder"), settings.value(QStringLiteral("import/lastFolder")).toString());
     if (dir.isEmpty())
         return;
     settings.setValue(QStringLiteral("import/lastFolder"), dir);
@@ -92,10 +92,11 @@ void ImportDialog::chooseFiles()
 {
     QSettings settings;
     const QString filter = tr("Videos, audio and labels (*.mp4 *.m4v *.mov *.avi *.mkv *.webm *.mpg *.mpeg *.wav "
-                              "*.flac *.TextGrid *.phn *.wrd *.lab *.mlf *.segs *.align *.txt);;") +
-                           mLabelIO->fileDialogFilter(false) + tr(";;All files (*)");
-    const QStringList files = QFileDialog::getOpenFileNames(
-        this, tr("Import Files of One Utterance"), settings.value(QStringLiteral("import/lastFolder")).toString(), filter);
+                              "*.flac *.TextGrid *.phn *.wrd *.lab *.mlf *.segs *.align *.txt);;")
+        + mLabelIO->fileDialogFilter(false) + tr(";;All files (*)");
+    const QStringList files
+        = QFileDialog::getOpenFileNames(this, tr("Import Files of One Utterance"),
+                                        settings.value(QStringLiteral("import/lastFolder")).toString(), filter);
     if (files.isEmpty())
         return;
     settings.setValue(QStringLiteral("import/lastFolder"), QFileInfo(files.first()).absolutePath());
@@ -105,7 +106,7 @@ void ImportDialog::chooseFiles()
 void ImportDialog::setFolder(const QString &folder)
 {
     try {
-        ImportPlan plan = planFolderImport(toPath(folder));
+        ImportPlan plan = planFolderImport(toPath(folder), mLabelIO->externalFormats());
         mSources = std::move(plan.sources);
         QStringList warnings;
         for (const std::string &w : plan.warnings)
@@ -123,7 +124,7 @@ void ImportDialog::setFiles(const QStringList &files)
         std::vector<std::filesystem::path> paths;
         for (const QString &f : files)
             paths.push_back(toPath(f));
-        mSources = {sourceFromFiles(paths)};
+        mSources = {sourceFromFiles(paths, mLabelIO->externalFormats())};
         showPlan({});
     } catch (const Error &e) {
         mSources.clear();
@@ -144,9 +145,10 @@ void ImportDialog::showPlan(const QStringList &warnings)
         if (!s.transcript.empty())
             labels << tr("transcript %1").arg(toQString(s.transcript.filename()));
         const QString audio = !s.audio.empty() ? toQString(s.audio.filename())
-                              : !s.video.empty() ? tr("(the video's own track)")
-                                                 : QString();
-        const QStringList cells{toQString(s.name), toQString(s.video.filename()), audio, labels.join(QStringLiteral(", "))};
+            : !s.video.empty()                 ? tr("(the video's own track)")
+                                               : QString();
+        const QStringList cells{toQString(s.name), toQString(s.video.filename()), audio,
+                                labels.join(QStringLiteral(", "))};
         for (int c = 0; c < cells.size(); ++c)
             mTable->setItem(row, c, new QTableWidgetItem(cells[c]));
     }
@@ -165,6 +167,7 @@ bool ImportDialog::runImport()
     ImportOptions options;
     options.replaceExisting = mReplace->isChecked();
     options.requireLabels = mRequireLabels->isChecked();
+    options.external = mLabelIO->externalFormats();
 
     // The import runs on a worker thread; the progress dialog polls what it reports.
     std::atomic<double> fraction{0};
@@ -193,9 +196,8 @@ bool ImportDialog::runImport()
     QEventLoop loop;
     connect(&watcher, &QFutureWatcher<ImportSummary>::finished, &loop, &QEventLoop::quit);
     const auto sources = mSources;
-    watcher.setFuture(QtConcurrent::run([this, sources, options, progress] {
-        return mDocument->importSources(sources, options, progress);
-    }));
+    watcher.setFuture(QtConcurrent::run(
+        [this, sources, options, progress] { return mDocument->importSources(sources, options, progress); }));
     poll.start(50);
     loop.exec();
     poll.stop();
@@ -216,8 +218,8 @@ bool ImportDialog::runImport()
         QStringList lines;
         for (const std::string &m : summary.messages)
             lines << toQString(m);
-        QMessageBox box(summary.failed ? QMessageBox::Warning : QMessageBox::Information, tr("Import"), mResult + QLatin1Char('.'),
-                        QMessageBox::Ok, this);
+        QMessageBox box(summary.failed ? QMessageBox::Warning : QMessageBox::Information, tr("Import"),
+                        mResult + QLatin1Char('.'), QMessageBox::Ok, this);
         box.setDetailedText(lines.join(QLatin1Char('\n')));
         if (!qEnvironmentVariableIsSet("DV_NO_MODAL_DIALOGS"))
             box.exec();

@@ -93,10 +93,11 @@ void CorpusEditor::setDocument(ProjectDocument *document)
         if (row >= 0)
             mTable->selectRow(mProxy->mapFromSource(mModel->index(row, 0)).row());
     });
-    connect(mTable->selectionModel(), &QItemSelectionModel::currentRowChanged, this, [this](const QModelIndex &current) {
-        if (mDocument && current.isValid())
-            mDocument->setCurrentUtterance(mModel->idAt(mProxy->mapToSource(current).row()));
-    });
+    connect(mTable->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
+            [this](const QModelIndex &current) {
+                if (mDocument && current.isValid())
+                    mDocument->setCurrentUtterance(mModel->idAt(mProxy->mapToSource(current).row()));
+            });
     updateSummary();
     const int row = mModel->rowOf(document->currentUtterance());
     if (row >= 0)

@@ -6,8 +6,7 @@ namespace dv {
 
 Editor::Editor(QObject *parent)
     : QObject(parent)
-{
-}
+{ }
 
 Editor::~Editor()
 {

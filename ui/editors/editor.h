@@ -36,8 +36,8 @@ public:
     virtual void setDocument(ProjectDocument *document) = 0;
 
     // Called when the editor becomes the visible one, or stops being it.
-    virtual void activate() {}
-    virtual void deactivate() {}
+    virtual void activate() { }
+    virtual void deactivate() { }
 
 protected:
     // Widgets the editor made and hands to the main window (which reparents and deletes

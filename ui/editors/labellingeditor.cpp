@@ -50,16 +50,23 @@ LabellingEditor::LabellingEditor(const LabelIO *labelIO, QObject *parent)
         mDocumentActions << a;
         return a;
     };
-    add(QStringLiteral("media-skip-backward"), tr("Previous Frame"), QKeySequence(Qt::Key_Comma), [this] { stepFrames(-1); });
-    mPlay = add(QStringLiteral("media-playback-start"), tr("Play / Pause"), QKeySequence(Qt::Key_Space), [this] { togglePlay(); });
-    add(QStringLiteral("media-skip-forward"), tr("Next Frame"), QKeySequence(Qt::Key_Period), [this] { stepFrames(1); });
-    add(QStringLiteral("media-playlist-repeat"), tr("Play Selection"), QKeySequence(), [this] { mTimeline->playSelection(); })
-        ->setToolTip(tr("Play the selection (Tab)"));
+    add(QStringLiteral("media-skip-backward"), tr("Previous Frame"), QKeySequence(Qt::Key_Comma),
+        [this] { stepFrames(-1); });
+    mPlay = add(QStringLiteral("media-playback-start"), tr("Play / Pause"), QKeySequence(Qt::Key_Space),
+                [this] { togglePlay(); });
+    add(QStringLiteral("media-skip-forward"), tr("Next Frame"), QKeySequence(Qt::Key_Period),
+        [this] { stepFrames(1); });
+    add(QStringLiteral("media-playlist-repeat"), tr("Play Selection"), QKeySequence(), [this] {
+        mTimeline->playSelection();
+    })->setToolTip(tr("Play the selection (Tab)"));
     mToolBar->addSeparator();
     add(QStringLiteral("zoom-in"), tr("Zoom In"), QKeySequence(QKeySequence::ZoomIn), [this] { mTimeline->zoomIn(); });
-    add(QStringLiteral("zoom-out"), tr("Zoom Out"), QKeySequence(QKeySequence::ZoomOut), [this] { mTimeline->zoomOut(); });
-    add(QStringLiteral("zoom-fit-best"), tr("Show All"), QKeySequence(Qt::CTRL | Qt::Key_0), [this] { mTimeline->zoomToAll(); });
-    add(QStringLiteral("zoom-select"), tr("Zoom to Selection"), QKeySequence(Qt::CTRL | Qt::Key_E), [this] { mTimeline->zoomToSelection(); });
+    add(QStringLiteral("zoom-out"), tr("Zoom Out"), QKeySequence(QKeySequence::ZoomOut),
+        [this] { mTimeline->zoomOut(); });
+    add(QStringLiteral("zoom-fit-best"), tr("Show All"), QKeySequence(Qt::CTRL | Qt::Key_0),
+        [this] { mTimeline->zoomToAll(); });
+    add(QStringLiteral("zoom-select"), tr("Zoom to Selection"), QKeySequence(Qt::CTRL | Qt::Key_E),
+        [this] { mTimeline->zoomToSelection(); });
     mToolBar->addSeparator();
     mSnap = mToolBar->addAction(QIcon::fromTheme(QStringLiteral("snap-orthogonal")), tr("Snap to Frames"));
     mSnap->setCheckable(true);
@@ -80,7 +87,8 @@ LabellingEditor::LabellingEditor(const LabelIO *labelIO, QObject *parent)
             mVideo->setFrame(img, frame, mPlayback->fps().frameToSeconds(frame));
     });
     connect(mPlayback, &Playback::playingChanged, this, [this](bool playing) {
-        mPlay->setIcon(QIcon::fromTheme(playing ? QStringLiteral("media-playback-pause") : QStringLiteral("media-playback-start")));
+        mPlay->setIcon(QIcon::fromTheme(playing ? QStringLiteral("media-playback-pause")
+                                                : QStringLiteral("media-playback-start")));
         if (playing && !mPlayback->audioStatus().isEmpty())
             emit statusMessage(mPlayback->audioStatus());
     });
@@ -132,9 +140,8 @@ void LabellingEditor::setDocument(ProjectDocument *document)
     mSplitter->setStretchFactor(0, 3);
     mSplitter->setStretchFactor(1, 2);
     connect(mTimeline, &TimelineView::message, this, &Editor::statusMessage);
-    connect(mTimeline, &TimelineView::playRequested, this, [this](double from, double to) {
-        mPlayback->play(from, to);
-    });
+    connect(mTimeline, &TimelineView::playRequested, this,
+            [this](double from, double to) { mPlayback->play(from, to); });
     mConnections << connect(document, &ProjectDocument::currentUtteranceChanged, this, &LabellingEditor::showUtterance);
     mConnections << connect(document, &ProjectDocument::utterancesChanged, this, &LabellingEditor::fillUtteranceBox);
     mConnections << connect(document, &ProjectDocument::selectionChanged, this, [this] {
@@ -216,11 +223,14 @@ void LabellingEditor::exportLabels()
     if (!u)
         return;
     QSettings settings;
-    const QString dir = settings.value(QStringLiteral("labelling/exportFolder"), QFileInfo(mDocument->path()).absolutePath()).toString();
+    const QString dir
+        = settings.value(QStringLiteral("labelling/exportFolder"), QFileInfo(mDocument->path()).absolutePath())
+              .toString();
     QString selectedFilter;
-    const QString path = QFileDialog::getSaveFileName(mSplitter, tr("Export Labels of %1").arg(toQString(u->name)),
-                                                      dir + QLatin1Char('/') + toQString(u->name) + QStringLiteral(".TextGrid"),
-                                                      mLabelIO->fileDialogFilter(true), &selectedFilter);
+    const QString path
+        = QFileDialog::getSaveFileName(mSplitter, tr("Export Labels of %1").arg(toQString(u->name)),
+                                       dir + QLatin1Char('/') + toQString(u->name) + QStringLiteral(".TextGrid"),
+                                       mLabelIO->fileDialogFilter(true), &selectedFilter);
     if (path.isEmpty())
         return;
     settings.setValue(QStringLiteral("labelling/exportFolder"), QFileInfo(path).absolutePath());

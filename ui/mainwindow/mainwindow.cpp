@@ -77,7 +77,8 @@ MainWindow::MainWindow(PluginManager *plugins, QWidget *parent)
     setDocument(nullptr);
     showEditor(QStringLiteral("corpus"));
     if (plugins && !plugins->problems().isEmpty())
-        statusBar()->showMessage(tr("Some plugins were not loaded: %1").arg(plugins->problems().join(QStringLiteral("; "))));
+        statusBar()->showMessage(
+            tr("Some plugins were not loaded: %1").arg(plugins->problems().join(QStringLiteral("; "))));
 }
 
 MainWindow::~MainWindow()
@@ -89,27 +90,29 @@ MainWindow::~MainWindow()
 void MainWindow::createMenus()
 {
     QMenu *file = menuBar()->addMenu(tr("&File"));
-    QAction *newAct = file->addAction(QIcon::fromTheme(QStringLiteral("document-new")), tr("&New Project..."),
-                                      this, &MainWindow::chooseAndCreate);
+    QAction *newAct = file->addAction(QIcon::fromTheme(QStringLiteral("document-new")), tr("&New Project..."), this,
+                                      &MainWindow::chooseAndCreate);
     newAct->setShortcut(QKeySequence::New);
-    QAction *openAct = file->addAction(QIcon::fromTheme(QStringLiteral("document-open")), tr("&Open Project..."),
-                                       this, &MainWindow::chooseAndOpen);
+    QAction *openAct = file->addAction(QIcon::fromTheme(QStringLiteral("document-open")), tr("&Open Project..."), this,
+                                       &MainWindow::chooseAndOpen);
     openAct->setShortcut(QKeySequence::Open);
     QMenu *recent = file->addMenu(tr("Open &Recent"));
     mRecent = new RecentFiles(recent, this);
     connect(mRecent, &RecentFiles::openRequested, this, &MainWindow::openProject);
     file->addSeparator();
-    QAction *import = file->addAction(QIcon::fromTheme(QStringLiteral("document-import")), tr("&Import..."), this, [this] {
-        showEditor(QStringLiteral("corpus"));
-        mCorpus->importFiles();
-    });
+    QAction *import
+        = file->addAction(QIcon::fromTheme(QStringLiteral("document-import")), tr("&Import..."), this, [this] {
+              showEditor(QStringLiteral("corpus"));
+              mCorpus->importFiles();
+          });
     import->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_I));
     mProjectActions << import;
     file->addSeparator();
     QAction *close = file->addAction(tr("&Close Project"), this, &MainWindow::closeProject);
     close->setShortcut(QKeySequence::Close);
     mProjectActions << close;
-    QAction *quit = file->addAction(QIcon::fromTheme(QStringLiteral("application-exit")), tr("&Quit"), this, &QWidget::close);
+    QAction *quit
+        = file->addAction(QIcon::fromTheme(QStringLiteral("application-exit")), tr("&Quit"), this, &QWidget::close);
     quit->setShortcut(QKeySequence::Quit);
     quit->setMenuRole(QAction::QuitRole);
 
@@ -262,10 +265,9 @@ void MainWindow::chooseAndOpen()
 void MainWindow::chooseAndCreate()
 {
     QSettings settings;
-    QString path = QFileDialog::getSaveFileName(this, tr("New Project"),
-                                                settings.value(QStringLiteral("project/lastFolder")).toString(),
-                                                tr("DV Studio projects (*.dvproj)"), nullptr,
-                                                QFileDialog::DontConfirmOverwrite);
+    QString path = QFileDialog::getSaveFileName(
+        this, tr("New Project"), settings.value(QStringLiteral("project/lastFolder")).toString(),
+        tr("DV Studio projects (*.dvproj)"), nullptr, QFileDialog::DontConfirmOverwrite);
     if (path.isEmpty())
         return;
     if (QFileInfo(path).suffix().isEmpty())

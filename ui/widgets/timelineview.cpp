@@ -75,9 +75,7 @@ TimelineView::TimelineView(ProjectDocument *document, Playback *playback, QWidge
         if (id == mUtterance)
             update();
     });
-    connect(document, &ProjectDocument::selectionChanged, this, [this] {
-        update();
-    });
+    connect(document, &ProjectDocument::selectionChanged, this, [this] { update(); });
     connect(playback, &Playback::positionChanged, this, [this](double t) {
         followPlayhead(t);
         update();
@@ -210,7 +208,8 @@ QSize TimelineView::sizeHint() const
 {
     const Utterance *u = utterance();
     const int tiers = u ? int(u->tiers.tiers.size()) : 2;
-    return {800, kRulerHeight + (mPeaks.empty() ? 0 : kWaveHeight) + tiers * kTierHeight + mScroll->sizeHint().height()};
+    return {800,
+            kRulerHeight + (mPeaks.empty() ? 0 : kWaveHeight) + tiers * kTierHeight + mScroll->sizeHint().height()};
 }
 
 QSize TimelineView::minimumSizeHint() const
@@ -366,8 +365,8 @@ void TimelineView::paintWaveform(QPainter &p)
     const double half = r.height() / 2.0 - 3;
     p.setPen(kGrid);
     p.drawLine(QPointF(axisLeft(), mid), QPointF(axisRight(), mid));
-    const double samplesPerPixel =
-        (mViewEnd - mViewStart) * audio.sampleRate / double(std::max(1, axisRight() - axisLeft()));
+    const double samplesPerPixel
+        = (mViewEnd - mViewStart) * audio.sampleRate / double(std::max(1, axisRight() - axisLeft()));
     const WaveformPeaks *level = nullptr;
     for (const WaveformPeaks &l : mPeaks) {
         if (l.samplesPerBucket <= samplesPerPixel)
@@ -580,7 +579,8 @@ void TimelineView::mouseMoveEvent(QMouseEvent *event)
     const QPointF pos = event->position();
     if (mDrag == Drag::None) {
         const int ti = tierAt(int(pos.y()));
-        setCursor(ti >= 0 && pos.x() >= axisLeft() && boundaryAt(ti, pos.x()) > 0 ? Qt::SizeHorCursor : Qt::ArrowCursor);
+        setCursor(ti >= 0 && pos.x() >= axisLeft() && boundaryAt(ti, pos.x()) > 0 ? Qt::SizeHorCursor
+                                                                                  : Qt::ArrowCursor);
         return;
     }
     const double t = std::clamp(xToTime(pos.x()), 0.0, duration());
@@ -630,8 +630,8 @@ void TimelineView::mouseReleaseEvent(QMouseEvent *event)
         if (mDragTime != original) {
             Tier after = mDragOriginal;
             if (after.moveBoundary(mDragBoundary, mDragTime)) {
-                mDocument->undoStack()->push(new MoveBoundary(mDocument, mUtterance, mDragTier, mDragBoundary,
-                                                              mNudge, mDragOriginal, after));
+                mDocument->undoStack()->push(
+                    new MoveBoundary(mDocument, mUtterance, mDragTier, mDragBoundary, mNudge, mDragOriginal, after));
             }
             ++mNudge; // keyboard nudges after the drag are steps of their own
         }
@@ -786,7 +786,8 @@ void TimelineView::addBoundaryAtCursor()
     Tier after = *t;
     const auto b = after.insertBoundary(at);
     if (!b) {
-        emit message(tr("There is already a boundary at %1 s on tier \"%2\".").arg(at, 0, 'f', 3).arg(toQString(t->name)));
+        emit message(
+            tr("There is already a boundary at %1 s on tier \"%2\".").arg(at, 0, 'f', 3).arg(toQString(t->name)));
         return;
     }
     const int tierIndex = sel.tier;

@@ -18,15 +18,13 @@ std::string located(const std::string &file, int line, const std::string &messag
 Error::Error(const std::string &message)
     : std::runtime_error(message)
     , mMessage(message)
-{
-}
+{ }
 
 Error::Error(std::string file, int line, const std::string &message)
     : std::runtime_error(located(file, line, message))
     , mFile(std::move(file))
     , mLine(line)
     , mMessage(message)
-{
-}
+{ }
 
 } // namespace dv

@@ -87,8 +87,7 @@ constexpr std::array<PhoneInfo, 61> kTimit{{
 std::string lower(std::string_view s)
 {
     std::string out(s);
-    std::transform(out.begin(), out.end(), out.begin(),
-                   [](unsigned char c) { return char(std::tolower(c)); });
+    std::transform(out.begin(), out.end(), out.begin(), [](unsigned char c) { return char(std::tolower(c)); });
     return out;
 }
 
@@ -123,8 +122,8 @@ std::optional<Phone> PhoneSet::parse(std::string_view label) const
         label.remove_suffix(1);
 
     std::string l = lower(label);
-    static constexpr std::array<std::string_view, 8> kSilences{"", "sil", "sp", "<sil>", "silence",
-                                                               "#", "<p>", "pause"};
+    static constexpr std::array<std::string_view, 8> kSilences{"",        "sil", "sp",  "<sil>",
+                                                               "silence", "#",   "<p>", "pause"};
     if (std::find(kSilences.begin(), kSilences.end(), l) != kSilences.end())
         return Phone{find("pau"), -1};
 

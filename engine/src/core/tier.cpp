@@ -119,8 +119,9 @@ bool Tier::isValid(std::string *why) const
             if (!(iv.end > iv.start))
                 return fail(where + " does not end after it starts");
             if (std::abs(iv.start - previousEnd) > kEpsilon)
-                return fail(where + (iv.start < previousEnd ? " overlaps the one before it"
-                                                            : " leaves a gap after the one before it"));
+                return fail(where
+                            + (iv.start < previousEnd ? " overlaps the one before it"
+                                                      : " leaves a gap after the one before it"));
             previousEnd = iv.end;
         }
         if (!intervals.empty() && std::abs(previousEnd - xmax) > kEpsilon)
@@ -128,8 +129,8 @@ bool Tier::isValid(std::string *why) const
     } else {
         for (std::size_t i = 1; i < points.size(); ++i) {
             if (!(points[i].time > points[i - 1].time))
-                return fail("point " + std::to_string(i + 1) + " of tier \"" + name +
-                            "\" is not after the one before it");
+                return fail("point " + std::to_string(i + 1) + " of tier \"" + name
+                            + "\" is not after the one before it");
         }
     }
     return true;

@@ -11,8 +11,8 @@ TimeBase TimeBase::fromFps(double fps)
 {
     if (!(fps > 0.0) || !std::isfinite(fps))
         return {0, 1};
-    static constexpr std::array<TimeBase, 4> kNtsc{TimeBase{24000, 1001}, TimeBase{30000, 1001},
-                                                   TimeBase{60000, 1001}, TimeBase{120000, 1001}};
+    static constexpr std::array<TimeBase, 4> kNtsc{TimeBase{24000, 1001}, TimeBase{30000, 1001}, TimeBase{60000, 1001},
+                                                   TimeBase{120000, 1001}};
     for (const TimeBase &tb : kNtsc) {
         if (std::abs(tb.fps() - fps) < 1e-4)
             return tb;

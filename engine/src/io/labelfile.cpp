@@ -36,8 +36,8 @@ const Tier &tierToWrite(const TierSet &set, LabelFormat format, const LabelWrite
         if (i < 0)
             throw Error("there is no tier named \"" + options.tierName + "\"");
         if (!set.tiers[std::size_t(i)].isInterval())
-            throw Error("tier \"" + options.tierName + "\" is a point tier; " +
-                        std::string(labelFormatInfo(format).description) + " files hold intervals");
+            throw Error("tier \"" + options.tierName + "\" is a point tier; "
+                        + std::string(labelFormatInfo(format).description) + " files hold intervals");
         return set.tiers[std::size_t(i)];
     }
     const bool words = format == LabelFormat::TimitWrd || format == LabelFormat::GridAlign;
@@ -124,8 +124,8 @@ TierSet readLabelFile(const std::filesystem::path &path, LabelFormat format, con
         const auto entries = readHtkMlf(path, o);
         if (entries.size() != 1)
             throw Error(path.string(), 0,
-                        "holds the labels of " + std::to_string(entries.size()) +
-                            " utterances; import it with its videos so each entry finds its utterance");
+                        "holds the labels of " + std::to_string(entries.size())
+                            + " utterances; import it with its videos so each entry finds its utterance");
         return single(entries.front().tier);
     }
     case LabelFormat::FestivalSegs:

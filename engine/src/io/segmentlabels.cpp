@@ -18,8 +18,7 @@ public:
     TierBuilder(const std::string &fileName, std::string tierName)
         : mFile(fileName)
         , mName(std::move(tierName))
-    {
-    }
+    { }
 
     void add(int line, double start, double end, std::string label, std::string_view startText,
              std::string_view endText)
@@ -27,11 +26,13 @@ public:
         if (start < 0)
             throw Error(mFile, line, "negative start time " + std::string(startText));
         if (!(end > start))
-            throw Error(mFile, line, "segment \"" + label + "\" ends (" + std::string(endText) +
-                                         ") before or where it starts (" + std::string(startText) + ")");
+            throw Error(mFile, line,
+                        "segment \"" + label + "\" ends (" + std::string(endText) + ") before or where it starts ("
+                            + std::string(startText) + ")");
         if (start < mPreviousEnd - Tier::kEpsilon)
-            throw Error(mFile, line, "segment \"" + label + "\" starts (" + std::string(startText) +
-                                         ") before the previous segment ends: segments overlap or are out of order");
+            throw Error(mFile, line,
+                        "segment \"" + label + "\" starts (" + std::string(startText)
+                            + ") before the previous segment ends: segments overlap or are out of order");
         mPreviousEnd = end;
         mIntervals.push_back({start, end, std::move(label)});
     }
@@ -58,8 +59,9 @@ long long integerField(std::string_view field, const std::string &file, int line
     if (!parseInteger(field, &v)) {
         double d = 0;
         if (parseNumber(field, &d))
-            throw Error(file, line, std::string(what) + " \"" + std::string(field) +
-                                        "\" is not a whole number of units (this format counts in whole units)");
+            throw Error(file, line,
+                        std::string(what) + " \"" + std::string(field)
+                            + "\" is not a whole number of units (this format counts in whole units)");
         throw Error(file, line, std::string(what) + " \"" + std::string(field) + "\" is not a number");
     }
     return v;
@@ -101,8 +103,9 @@ Tier parseTimit(std::string_view bytes, const std::string &fileName, double samp
         if (fields.empty())
             continue;
         if (fields.size() < 3)
-            throw Error(fileName, lineNo, "expected \"start end label\" (sample numbers and a label), found \"" +
-                                              std::string(trim(line)) + "\"");
+            throw Error(fileName, lineNo,
+                        "expected \"start end label\" (sample numbers and a label), found \"" + std::string(trim(line))
+                            + "\"");
         const long long s = integerField(fields[0], fileName, lineNo, "start sample");
         const long long e = integerField(fields[1], fileName, lineNo, "end sample");
         builder.add(lineNo, double(s) / sampleRate, double(e) / sampleRate, joinFrom(fields, 2), fields[0], fields[1]);
@@ -124,8 +127,8 @@ std::string formatTimit(const Tier &tier, double sampleRate)
         if (iv.label.empty())
             continue;
         checkLabelWritable(iv.label, "a TIMIT file");
-        out += std::to_string(std::llround(iv.start * sampleRate)) + ' ' +
-               std::to_string(std::llround(iv.end * sampleRate)) + ' ' + iv.label + '\n';
+        out += std::to_string(std::llround(iv.start * sampleRate)) + ' '
+            + std::to_string(std::llround(iv.end * sampleRate)) + ' ' + iv.label + '\n';
     }
     return out;
 }
@@ -173,8 +176,9 @@ HtkLine htkLine(std::string_view line, int lineNo, const std::string &fileName, 
         return HtkLine::Alternative;
     const std::string unit = options.unitsPerSecond == 1e7 ? "100 ns units" : "whole time units";
     if (fields.size() < 3)
-        throw Error(fileName, lineNo, "expected \"start end label\" with times in " + unit + ", found \"" +
-                                          std::string(trim(line)) + "\"");
+        throw Error(fileName, lineNo,
+                    "expected \"start end label\" with times in " + unit + ", found \"" + std::string(trim(line))
+                        + "\"");
     const long long s = integerField(fields[0], fileName, lineNo, "start time");
     const long long e = integerField(fields[1], fileName, lineNo, "end time");
     std::string label(fields[2]);
@@ -196,10 +200,11 @@ std::string htkLines(const Tier &tier, double unitsPerSecond)
             continue;
         checkLabelWritable(iv.label, "an HTK label file");
         if (iv.label.find(' ') != std::string::npos || iv.label == ".")
-            throw Error("the label \"" + iv.label + "\" cannot be written to an HTK label file "
-                        "(labels there cannot contain spaces or be a single \".\")");
-        out += std::to_string(std::llround(iv.start * unitsPerSecond)) + ' ' +
-               std::to_string(std::llround(iv.end * unitsPerSecond)) + ' ' + iv.label + '\n';
+            throw Error("the label \"" + iv.label
+                        + "\" cannot be written to an HTK label file "
+                          "(labels there cannot contain spaces or be a single \".\")");
+        out += std::to_string(std::llround(iv.start * unitsPerSecond)) + ' '
+            + std::to_string(std::llround(iv.end * unitsPerSecond)) + ' ' + iv.label + '\n';
     }
     return out;
 }
@@ -230,8 +235,9 @@ Tier parseHtkLab(std::string_view bytes, const std::string &fileName, const HtkR
     if (!(options.unitsPerSecond > 0))
         throw Error(fileName, 0, "the time unit must be positive");
     if (looksLikeTranscript(bytes))
-        throw Error(fileName, 1, "holds words without times: this is a transcript (as the Montreal Forced "
-                                 "Aligner reads), not an HTK label file with times");
+        throw Error(fileName, 1,
+                    "holds words without times: this is a transcript (as the Montreal Forced "
+                    "Aligner reads), not an HTK label file with times");
     const std::string text = decodeText(bytes, fileName);
     TierBuilder builder(fileName, options.tierName);
     int lineNo = 0;
@@ -278,8 +284,9 @@ std::vector<MlfEntry> parseHtkMlf(std::string_view bytes, const std::string &fil
         if (patternLine.empty())
             continue;
         if (patternLine.size() < 2 || patternLine.front() != '"')
-            throw Error(fileName, patternLineNo, "expected a quoted file pattern such as \"*/sa1.lab\", found \"" +
-                                                     std::string(patternLine) + "\"");
+            throw Error(fileName, patternLineNo,
+                        "expected a quoted file pattern such as \"*/sa1.lab\", found \"" + std::string(patternLine)
+                            + "\"");
         const std::size_t close = patternLine.find('"', 1);
         if (close == std::string_view::npos)
             throw Error(fileName, patternLineNo, "the file pattern's closing quote is missing");
@@ -307,16 +314,17 @@ std::vector<MlfEntry> parseHtkMlf(std::string_view bytes, const std::string &fil
                 break;
             }
             if (!line.empty() && line.front() == '"')
-                throw Error(fileName, lineNo, "the labels of " + entry.pattern +
-                                                  " are not closed by a line holding a single \".\"");
+                throw Error(fileName, lineNo,
+                            "the labels of " + entry.pattern + " are not closed by a line holding a single \".\"");
             if (alternative)
                 continue;
             if (htkLine(line, lineNo, fileName, options, builder) == HtkLine::Alternative)
                 alternative = true;
         }
         if (!closed)
-            throw Error(fileName, int(lines.size()), "the file ends inside the labels of " + entry.pattern +
-                                                         " (no closing \".\" line; the file is truncated?)");
+            throw Error(fileName, int(lines.size()),
+                        "the file ends inside the labels of " + entry.pattern
+                            + " (no closing \".\" line; the file is truncated?)");
         if (builder.empty())
             throw Error(fileName, patternLineNo, entry.pattern + " has no labels");
         entry.tier = builder.finish();
@@ -369,8 +377,9 @@ Tier parseFestivalSegs(std::string_view bytes, const std::string &fileName, std:
         double d = 0;
         const auto first = lines.empty() ? std::vector<std::string_view>{} : splitFields(lines[0]);
         if (first.empty() || !parseNumber(first[0], &d))
-            throw Error(fileName, 1, "not a Festival segment file: no header ending in a line \"#\" and no segment "
-                                     "\"end_time colour label\" on the first line");
+            throw Error(fileName, 1,
+                        "not a Festival segment file: no header ending in a line \"#\" and no segment "
+                        "\"end_time colour label\" on the first line");
     }
     TierBuilder builder(fileName, std::move(tierName));
     double previousEnd = 0.0;

@@ -167,13 +167,13 @@ std::string decodeText(std::string_view bytes, const std::string &fileName, Enco
         if (detected)
             *detected = e;
     };
-    if (bytes.size() >= 2 && static_cast<unsigned char>(bytes[0]) == 0xFE &&
-        static_cast<unsigned char>(bytes[1]) == 0xFF) {
+    if (bytes.size() >= 2 && static_cast<unsigned char>(bytes[0]) == 0xFE
+        && static_cast<unsigned char>(bytes[1]) == 0xFF) {
         set(Encoding::Utf16BE);
         return decodeUtf16(bytes.substr(2), true, fileName);
     }
-    if (bytes.size() >= 2 && static_cast<unsigned char>(bytes[0]) == 0xFF &&
-        static_cast<unsigned char>(bytes[1]) == 0xFE) {
+    if (bytes.size() >= 2 && static_cast<unsigned char>(bytes[0]) == 0xFF
+        && static_cast<unsigned char>(bytes[1]) == 0xFE) {
         set(Encoding::Utf16LE);
         return decodeUtf16(bytes.substr(2), false, fileName);
     }
@@ -192,8 +192,8 @@ std::string decodeText(std::string_view bytes, const std::string &fileName, Enco
         char hex[8];
         std::snprintf(hex, sizeof hex, "0x%02X", static_cast<unsigned char>(bytes[bad]));
         throw Error(fileName, lineOfOffset(bytes, bad),
-                    std::string("is not valid UTF-8 (byte ") + hex +
-                        "); re-save the file as UTF-8, or as UTF-16 with a byte-order mark");
+                    std::string("is not valid UTF-8 (byte ") + hex
+                        + "); re-save the file as UTF-8, or as UTF-16 with a byte-order mark");
     }
     set(enc);
     return std::string(bytes);

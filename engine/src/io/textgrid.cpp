@@ -27,8 +27,7 @@ public:
     Tokenizer(std::string_view text, const std::string &fileName)
         : mText(text)
         , mFile(fileName)
-    {
-    }
+    { }
 
     Token next()
     {
@@ -62,10 +61,7 @@ public:
 
 private:
     static bool isNumberStart(char c) { return (c >= '0' && c <= '9') || c == '-' || c == '+' || c == '.'; }
-    static bool isWordChar(char c)
-    {
-        return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '?' || c == '_';
-    }
+    static bool isWordChar(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '?' || c == '_'; }
 
     void skipSpace()
     {
@@ -164,14 +160,16 @@ private:
         const std::string_view word = mText.substr(start, mPos - start);
         // The labels Praat writes in the long format and in the file header.
         static constexpr std::array<std::string_view, 16> kLabels{
-            "File", "type", "Object", "class", "xmin", "xmax", "tiers?", "size",
-            "item", "intervals", "points", "text", "number", "mark", "name", "tiers"};
+            "File", "type",      "Object", "class", "xmin",   "xmax", "tiers?", "size",
+            "item", "intervals", "points", "text",  "number", "mark", "name",   "tiers"};
         for (std::string_view label : kLabels) {
             if (word == label)
                 return;
         }
-        fail(mLine, "unexpected \"" + std::string(word) + "\" where a number, a text in quotes or a label "
-                    "such as \"xmin =\" was expected");
+        fail(mLine,
+             "unexpected \"" + std::string(word)
+                 + "\" where a number, a text in quotes or a label "
+                   "such as \"xmin =\" was expected");
     }
 
     std::string_view mText;
@@ -185,8 +183,7 @@ class Parser
 public:
     Parser(std::string_view text, const std::string &fileName)
         : mTok(text, fileName)
-    {
-    }
+    { }
 
     TierSet parse()
     {
@@ -195,23 +192,26 @@ public:
         if (fileType.text == "ooTextFile short") {
             legacyShort = true;
         } else if (fileType.text == "ooBinaryFile") {
-            mTok.fail(fileType.line, "binary TextGrid files are not supported; in Praat use "
-                                     "\"Save as text file\" and import that");
+            mTok.fail(fileType.line,
+                      "binary TextGrid files are not supported; in Praat use "
+                      "\"Save as text file\" and import that");
         } else if (fileType.text != "ooTextFile") {
-            mTok.fail(fileType.line, "file type is \"" + fileType.text + "\", not \"ooTextFile\": not a Praat text file");
+            mTok.fail(fileType.line,
+                      "file type is \"" + fileType.text + "\", not \"ooTextFile\": not a Praat text file");
         }
         const Token objectClass = expect(Token::String, "the object class \"TextGrid\"");
         if (objectClass.text != "TextGrid")
-            mTok.fail(objectClass.line, "the Praat object in this file is a \"" + objectClass.text +
-                                            "\", not a \"TextGrid\"");
+            mTok.fail(objectClass.line,
+                      "the Praat object in this file is a \"" + objectClass.text + "\", not a \"TextGrid\"");
         (void)legacyShort; // the rest of the legacy short format is the short format
 
         TierSet set;
         set.xmin = number("the start time of the TextGrid (xmin)");
         set.xmax = number("the end time of the TextGrid (xmax)");
         if (set.xmax < set.xmin)
-            mTok.fail(mLast.line, "the TextGrid ends (xmax = " + formatNumber(set.xmax) +
-                                      ") before it starts (xmin = " + formatNumber(set.xmin) + ")");
+            mTok.fail(mLast.line,
+                      "the TextGrid ends (xmax = " + formatNumber(set.xmax)
+                          + ") before it starts (xmin = " + formatNumber(set.xmin) + ")");
         const Token exists = expect(Token::Flag, "<exists> or <absent>");
         if (exists.text == "<absent>")
             return set;
@@ -222,8 +222,9 @@ public:
             set.tiers.push_back(tier(int(i + 1), int(tierCount)));
         const Token extra = mTok.next();
         if (extra.type != Token::End)
-            mTok.fail(extra.line, "unexpected data after the last of the " + std::to_string(tierCount) +
-                                      " tiers the header announced");
+            mTok.fail(extra.line,
+                      "unexpected data after the last of the " + std::to_string(tierCount)
+                          + " tiers the header announced");
         return set;
     }
 
@@ -271,8 +272,8 @@ private:
         const int rangeLine = mLast.line;
         if (t.xmax < t.xmin)
             mTok.fail(rangeLine, named + " ends before it starts");
-        const long long n = count("the number of " + std::string(t.isInterval() ? "intervals" : "points") +
-                                  " in " + named);
+        const long long n
+            = count("the number of " + std::string(t.isInterval() ? "intervals" : "points") + " in " + named);
         (void)total;
         if (t.isInterval())
             readIntervals(t, n, named);
@@ -288,8 +289,9 @@ private:
     {
         Token t = mTok.next();
         if (t.type == Token::End)
-            mTok.fail(mLast.line, named + " ends after " + std::to_string(done) + " of its " + std::to_string(total) +
-                                      " " + items + " (the file is truncated)");
+            mTok.fail(mLast.line,
+                      named + " ends after " + std::to_string(done) + " of its " + std::to_string(total) + " " + items
+                          + " (the file is truncated)");
         if (t.type != type) {
             const std::string found = t.type == Token::String ? "the text \"" + t.text + "\"" : "\"" + t.text + "\"";
             mTok.fail(t.line, "expected " + what + ", found " + found);
@@ -312,11 +314,11 @@ private:
                 mTok.fail(e.line, which + " ends (" + e.text + ") before or where it starts (" + s.text + ")");
             if (s.number < previousEnd - Tier::kEpsilon) {
                 if (i == 0)
-                    mTok.fail(s.line, which + " starts (" + s.text + ") before the tier does (" +
-                                          formatNumber(t.xmin) + ")");
-                mTok.fail(s.line, which + " starts at " + s.text + ", before the previous interval ends at " +
-                                      formatNumber(previousEnd) +
-                                      ": intervals overlap or are out of order");
+                    mTok.fail(s.line,
+                              which + " starts (" + s.text + ") before the tier does (" + formatNumber(t.xmin) + ")");
+                mTok.fail(s.line,
+                          which + " starts at " + s.text + ", before the previous interval ends at "
+                              + formatNumber(previousEnd) + ": intervals overlap or are out of order");
             }
             if (e.number > t.xmax + Tier::kEpsilon)
                 mTok.fail(e.line, which + " ends (" + e.text + ") after the tier does (" + formatNumber(t.xmax) + ")");

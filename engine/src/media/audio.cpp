@@ -152,8 +152,9 @@ AudioBuffer readAudio(const std::filesystem::path &path, const AudioReadOptions 
             const std::size_t base = out.samples.size();
             out.samples.resize(base + std::size_t(maxOut) * std::size_t(outChannels));
             auto *dst = reinterpret_cast<std::uint8_t *>(out.samples.data() + base);
-            const int got = swr_convert(swr.ctx, &dst, maxOut, const_cast<const std::uint8_t **>(frame.frame->extended_data),
-                                        frame.frame->nb_samples);
+            const int got
+                = swr_convert(swr.ctx, &dst, maxOut, const_cast<const std::uint8_t **>(frame.frame->extended_data),
+                              frame.frame->nb_samples);
             if (got < 0)
                 throw Error(path.string(), 0, "audio conversion failed: " + avError(got));
             out.samples.resize(base + std::size_t(got) * std::size_t(outChannels));

@@ -41,7 +41,7 @@ TimeBase fromRational(AVRational r)
 
 bool isVideoFileName(const std::filesystem::path &path)
 {
-    static constexpr std::array<const char *, 11> kExt{".mp4", ".m4v", ".mov", ".avi", ".mkv", ".webm",
+    static constexpr std::array<const char *, 11> kExt{".mp4", ".m4v",  ".mov", ".avi", ".mkv", ".webm",
                                                        ".mpg", ".mpeg", ".ogv", ".wmv", ".y4m"};
     std::string e = path.extension().string();
     std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return char(std::tolower(c)); });

@@ -74,6 +74,12 @@ std::string seconds(double s)
 
 } // namespace
 
+bool ExternalLabelFormats::handles(const std::filesystem::path &path) const
+{
+    const std::string e = lowerExt(path);
+    return read && std::find(extensions.begin(), extensions.end(), e) != extensions.end();
+}
+
 bool ImportOptions::isValid(std::string *error) const
 {
     if (!(labels.timitSampleRate > 0)) {
@@ -84,7 +90,7 @@ bool ImportOptions::isValid(std::string *error) const
     return true;
 }
 
-ImportSource sourceFromFiles(const std::vector<std::filesystem::path> &files)
+ImportSource sourceFromFiles(const std::vector<std::filesystem::path> &files, const ExternalLabelFormats &external)
 {
     ImportSource s;
     for (const std::filesystem::path &f : files) {
@@ -93,7 +99,8 @@ ImportSource sourceFromFiles(const std::vector<std::filesystem::path> &files)
             throw Error(f.string(), 0, std::filesystem::exists(f, ec) ? "is not a file" : "no such file");
         if (isVideoFileName(f)) {
             if (!s.video.empty())
-                throw Error(f.string(), 0, "is a second video for one utterance (the first is " + s.video.string() + ")");
+                throw Error(f.string(), 0,
+                            "is a second video for one utterance (the first is " + s.video.string() + ")");
             s.video = f;
         } else if (isAudioFileName(f)) {
             if (!s.audio.empty())
@@ -101,11 +108,14 @@ ImportSource sourceFromFiles(const std::vector<std::filesystem::path> &files)
             s.audio = f;
         } else if (isTranscriptFile(f)) {
             s.transcript = f;
-        } else if (io::labelFormatFromPath(f)) {
+        } else if (io::labelFormatFromPath(f) || external.handles(f)) {
             s.labels.push_back(f);
         } else {
-            throw Error(f.string(), 0, "is neither a video, an audio file nor a label file DV Studio reads "
-                                       "(TextGrid, phn, wrd, lab, mlf, segs, align)");
+            std::string formats = "TextGrid, phn, wrd, lab, mlf, segs, align";
+            for (const std::string &e : external.extensions)
+                formats += ", " + e.substr(1);
+            throw Error(f.string(), 0,
+                        "is neither a video, an audio file nor a label file DV Studio reads (" + formats + ")");
         }
     }
     if (s.video.empty() && s.labels.empty())
@@ -119,7 +129,7 @@ ImportSource sourceFromFiles(const std::vector<std::filesystem::path> &files)
     return s;
 }
 
-ImportPlan planFolderImport(const std::filesystem::path &folder)
+ImportPlan planFolderImport(const std::filesystem::path &folder, const ExternalLabelFormats &external)
 {
     std::error_code ec;
     if (!std::filesystem::is_directory(folder, ec))
@@ -141,8 +151,8 @@ ImportPlan planFolderImport(const std::filesystem::path &folder)
         if (isVideoFileName(f)) {
             ImportSource &s = byName[stem];
             if (!s.video.empty())
-                plan.warnings.push_back("two videos named " + stem + ": using " + s.video.filename().string() +
-                                        ", ignoring " + f.filename().string());
+                plan.warnings.push_back("two videos named " + stem + ": using " + s.video.filename().string()
+                                        + ", ignoring " + f.filename().string());
             else
                 s.video = f;
         } else if (isAudioFileName(f)) {
@@ -151,7 +161,7 @@ ImportPlan planFolderImport(const std::filesystem::path &folder)
             mlfs.push_back(f);
         } else if (isTranscriptFile(f)) {
             byName[stem].transcript = f;
-        } else if (io::labelFormatFromPath(f)) {
+        } else if (io::labelFormatFromPath(f) || external.handles(f)) {
             byName[stem].labels.push_back(f);
         }
     }
@@ -159,8 +169,8 @@ ImportPlan planFolderImport(const std::filesystem::path &folder)
         for (io::MlfEntry &e : io::readHtkMlf(mlf)) {
             auto it = byName.find(e.name);
             if (it == byName.end()) {
-                plan.warnings.push_back(mlf.filename().string() + ": entry " + e.pattern +
-                                        " matches no video or label file in the folder");
+                plan.warnings.push_back(mlf.filename().string() + ": entry " + e.pattern
+                                        + " matches no video or label file in the folder");
                 continue;
             }
             it->second.extraTiers.push_back(std::move(e.tier));
@@ -210,15 +220,19 @@ Utterance prepareUtterance(const ImportSource &source, const ImportOptions &opti
     // Merge the tiers of every label file; the first file to bring a tier name wins.
     for (const auto &labelFile : source.labels) {
         const auto format = io::labelFormatFromPath(labelFile);
-        if (!format)
+        TierSet set;
+        if (format)
+            set = io::readLabelFile(labelFile, *format, options.labels);
+        else if (options.external.handles(labelFile))
+            set = options.external.read(labelFile);
+        else
             throw Error(labelFile.string(), 0, "is not a label file DV Studio reads");
-        TierSet set = io::readLabelFile(labelFile, *format, options.labels);
         if (u.labelPath.empty())
             u.labelPath = std::filesystem::absolute(labelFile).lexically_normal().string();
         for (Tier &t : set.tiers) {
             if (u.tiers.indexOf(t.name) >= 0) {
-                warn("tier \"" + t.name + "\" of " + labelFile.filename().string() +
-                     " is already given by another file; kept the first");
+                warn("tier \"" + t.name + "\" of " + labelFile.filename().string()
+                     + " is already given by another file; kept the first");
                 continue;
             }
             u.tiers.tiers.push_back(std::move(t));

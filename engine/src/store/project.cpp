@@ -113,8 +113,9 @@ struct Project::Impl
     void recordWriter()
     {
         Transaction t(*db);
-        Statement st(*db, "INSERT INTO settings(key, value) VALUES ('writer', ?1) "
-                          "ON CONFLICT(key) DO UPDATE SET value = excluded.value");
+        Statement st(*db,
+                     "INSERT INTO settings(key, value) VALUES ('writer', ?1) "
+                     "ON CONFLICT(key) DO UPDATE SET value = excluded.value");
         st.bind(1, programName() + " (pid " + std::to_string(::getpid()) + " on " + hostName() + ")");
         st.run();
         t.commit();
@@ -122,8 +123,9 @@ struct Project::Impl
 
     void writeTier(std::int64_t utteranceId, int position, const Tier &tier)
     {
-        Statement ins(*db, "INSERT INTO tiers(utterance_id, position, name, kind, xmin, xmax) "
-                           "VALUES (?1, ?2, ?3, ?4, ?5, ?6)");
+        Statement ins(*db,
+                      "INSERT INTO tiers(utterance_id, position, name, kind, xmin, xmax) "
+                      "VALUES (?1, ?2, ?3, ?4, ?5, ?6)");
         ins.bind(1, utteranceId).bind(2, position).bind(3, tier.name).bind(4, tier.isInterval() ? 0 : 1);
         ins.bind(5, tier.xmin).bind(6, tier.xmax);
         ins.run();
@@ -167,8 +169,7 @@ struct Project::Impl
 
 Project::Project(std::unique_ptr<Impl> impl)
     : d(std::move(impl))
-{
-}
+{ }
 
 Project::~Project() = default;
 
@@ -213,8 +214,8 @@ std::unique_ptr<Project> Project::open(const std::filesystem::path &path, OpenMo
             } catch (const Error &) {
                 // The holder's identity is a courtesy; the refusal stands without it.
             }
-            throw Error(abs.string(), 0, "is already open for writing in " + who +
-                                             "; close it there, or open it read-only");
+            throw Error(abs.string(), 0,
+                        "is already open for writing in " + who + "; close it there, or open it read-only");
         }
     }
     impl->db = std::make_unique<Database>(abs.string(),
@@ -232,15 +233,15 @@ std::unique_ptr<Project> Project::open(const std::filesystem::path &path, OpenMo
     const int version = int(db.queryInteger("PRAGMA user_version"));
     if (version > store::currentSchemaVersion())
         throw Error(abs.string(), 0,
-                    "was written by a newer DV Studio (project format " + std::to_string(version) +
-                        "; this version reads up to " + std::to_string(store::currentSchemaVersion()) +
-                        "); update DV Studio to open it");
+                    "was written by a newer DV Studio (project format " + std::to_string(version)
+                        + "; this version reads up to " + std::to_string(store::currentSchemaVersion())
+                        + "); update DV Studio to open it");
     impl->configure();
     if (version < store::currentSchemaVersion()) {
         if (impl->readOnly)
             throw Error(abs.string(), 0,
-                        "uses the older project format " + std::to_string(version) +
-                            " and must be upgraded; open it for writing once to upgrade it");
+                        "uses the older project format " + std::to_string(version)
+                            + " and must be upgraded; open it for writing once to upgrade it");
         Transaction t(db);
         store::migrate(db, version);
         t.commit();
@@ -300,9 +301,9 @@ std::string Project::fromStoredPath(const std::string &storedPath) const
 
 namespace {
 
-constexpr const char *kSummaryColumns =
-    "SELECT u.id, u.name, u.video_path, u.audio_path, u.fps_num, u.fps_den, u.frame_count, u.duration, "
-    "u.synthetic, (SELECT COUNT(*) FROM tiers t WHERE t.utterance_id = u.id) FROM utterances u";
+constexpr const char *kSummaryColumns
+    = "SELECT u.id, u.name, u.video_path, u.audio_path, u.fps_num, u.fps_den, u.frame_count, u.duration, "
+      "u.synthetic, (SELECT COUNT(*) FROM tiers t WHERE t.utterance_id = u.id) FROM utterances u";
 
 } // namespace
 
@@ -326,8 +327,9 @@ std::vector<UtteranceSummary> Project::utterances() const
             out.push_back(std::move(s));
         }
     }
-    Statement labels(*d->db, "SELECT t.utterance_id, t.name, i.label FROM tiers t JOIN intervals i ON i.tier_id = t.id "
-                             "WHERE t.kind = 0 ORDER BY t.utterance_id, t.position");
+    Statement labels(*d->db,
+                     "SELECT t.utterance_id, t.name, i.label FROM tiers t JOIN intervals i ON i.tier_id = t.id "
+                     "WHERE t.kind = 0 ORDER BY t.utterance_id, t.position");
     std::size_t cursor = 0;
     const PhoneSet &ps = PhoneSet::timit();
     // Only the first words / phones tier of an utterance counts, as in TierSet.
@@ -381,8 +383,9 @@ Utterance Project::loadUtterance(std::int64_t id) const
 {
     Utterance u;
     {
-        Statement st(*d->db, "SELECT id, name, video_path, audio_path, label_path, fps_num, fps_den, frame_count, "
-                             "duration, width, height, transcript, synthetic FROM utterances WHERE id = ?1");
+        Statement st(*d->db,
+                     "SELECT id, name, video_path, audio_path, label_path, fps_num, fps_den, frame_count, "
+                     "duration, width, height, transcript, synthetic FROM utterances WHERE id = ?1");
         st.bind(1, id);
         if (!st.step())
             throw Error(d->path.string(), 0, "has no utterance with id " + std::to_string(id));
@@ -443,9 +446,10 @@ std::int64_t Project::addUtterance(const Utterance &u)
     Transaction t(*d->db);
     if (findUtterance(u.name))
         throw Error(d->path.string(), 0, "already holds an utterance named \"" + u.name + "\"");
-    Statement st(*d->db, "INSERT INTO utterances(name, video_path, audio_path, label_path, fps_num, fps_den, "
-                         "frame_count, duration, width, height, transcript, synthetic) "
-                         "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12)");
+    Statement st(*d->db,
+                 "INSERT INTO utterances(name, video_path, audio_path, label_path, fps_num, fps_den, "
+                 "frame_count, duration, width, height, transcript, synthetic) "
+                 "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12)");
     d->bindUtterance(st, u, *this);
     st.run();
     const std::int64_t id = d->db->lastInsertRowId();
@@ -458,9 +462,10 @@ void Project::replaceUtterance(std::int64_t id, const Utterance &u)
 {
     d->requireWritable();
     Transaction t(*d->db);
-    Statement st(*d->db, "UPDATE utterances SET name = ?1, video_path = ?2, audio_path = ?3, label_path = ?4, "
-                         "fps_num = ?5, fps_den = ?6, frame_count = ?7, duration = ?8, width = ?9, height = ?10, "
-                         "transcript = ?11, synthetic = ?12 WHERE id = ?13");
+    Statement st(*d->db,
+                 "UPDATE utterances SET name = ?1, video_path = ?2, audio_path = ?3, label_path = ?4, "
+                 "fps_num = ?5, fps_den = ?6, frame_count = ?7, duration = ?8, width = ?9, height = ?10, "
+                 "transcript = ?11, synthetic = ?12 WHERE id = ?13");
     d->bindUtterance(st, u, *this);
     st.bind(13, id);
     st.run();
@@ -520,8 +525,9 @@ void Project::setSetting(std::string_view key, std::string_view value)
 {
     d->requireWritable();
     Transaction t(*d->db);
-    Statement st(*d->db, "INSERT INTO settings(key, value) VALUES (?1, ?2) "
-                         "ON CONFLICT(key) DO UPDATE SET value = excluded.value");
+    Statement st(*d->db,
+                 "INSERT INTO settings(key, value) VALUES (?1, ?2) "
+                 "ON CONFLICT(key) DO UPDATE SET value = excluded.value");
     st.bind(1, key).bind(2, value);
     st.run();
     t.commit();
@@ -564,7 +570,8 @@ std::string ProjectSummary::briefReport() const
     }
     r += "\n  " + std::to_string(words) + " words, " + std::to_string(phones) + " phones\n";
     if (synthetic > 0)
-        r += "  " + std::to_string(synthetic) + " of the utterances are synthetic (made by the sample-corpus generator)\n";
+        r += "  " + std::to_string(synthetic)
+            + " of the utterances are synthetic (made by the sample-corpus generator)\n";
     return r;
 }
 

@@ -4,6 +4,7 @@
 #include "dv/io/labelfile.h"
 #include "dv/plugin/pluginmanager.h"
 #include "dv/plugin/qtconvert.h"
+#include "dv/store/importer.h"
 
 #include <QCoreApplication>
 #include <QFileInfo>
@@ -42,8 +43,7 @@ QString builtinName(io::LabelFormat f)
 
 LabelIO::LabelIO(const PluginManager *plugins)
     : mPlugins(plugins)
-{
-}
+{ }
 
 QList<LabelFormatDescription> LabelIO::formats() const
 {
@@ -165,6 +165,31 @@ bool LabelIO::write(const QString &path, const QString &formatId, const TierSet 
         return false;
     }
     return true;
+}
+
+ExternalLabelFormats LabelIO::externalFormats() const
+{
+    ExternalLabelFormats ext;
+    if (!mPlugins)
+        return ext;
+    for (LabelFormatPlugin *p : mPlugins->labelFormats()) {
+        if (!p->canRead())
+            continue;
+        for (const QString &e : p->extensions())
+            ext.extensions.push_back("." + toStdString(e.toLower()));
+    }
+    const PluginManager *plugins = mPlugins;
+    ext.read = [plugins](const std::filesystem::path &path) {
+        const QString file = toQString(path);
+        LabelFormatPlugin *p = plugins->labelFormatForFile(file);
+        if (!p)
+            throw Error(path.string(), 0, "no plugin reads this format");
+        TierSet tiers;
+        if (!p->read(file, &tiers))
+            throw Error(toStdString(p->errorString()));
+        return tiers;
+    };
+    return ext;
 }
 
 } // namespace dv

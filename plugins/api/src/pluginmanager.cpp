@@ -20,8 +20,7 @@ struct Tr
 
 PluginManager::PluginManager(QStringList searchPaths)
     : mSearchPaths(searchPaths.isEmpty() ? defaultSearchPaths() : std::move(searchPaths))
-{
-}
+{ }
 
 PluginManager::~PluginManager()
 {
@@ -54,8 +53,8 @@ void PluginManager::loadAll()
         const QDir dir(dirPath);
         if (!dir.exists())
             continue;
-        const QFileInfoList files =
-            dir.entryInfoList({QStringLiteral("*.so")}, QDir::Files | QDir::Readable, QDir::Name);
+        const QFileInfoList files
+            = dir.entryInfoList({QStringLiteral("*.so")}, QDir::Files | QDir::Readable, QDir::Name);
         for (const QFileInfo &fi : files) {
             const QString canonical = fi.canonicalFilePath();
             if (seen.contains(canonical))
@@ -92,10 +91,10 @@ void PluginManager::consider(const QString &path)
         return;
     }
     if (version != QStringLiteral(DV_LABELFORMAT_IID_VERSION)) {
-        rec.problem = Tr::tr("was built for version %1 of the label-format plugin interface; this DV Studio "
-                             "provides version %2. Rebuild the plugin against this version of DV Studio.")
-                          .arg(version.isEmpty() ? Tr::tr("(none)") : version,
-                               QStringLiteral(DV_LABELFORMAT_IID_VERSION));
+        rec.problem
+            = Tr::tr("was built for version %1 of the label-format plugin interface; this DV Studio "
+                     "provides version %2. Rebuild the plugin against this version of DV Studio.")
+                  .arg(version.isEmpty() ? Tr::tr("(none)") : version, QStringLiteral(DV_LABELFORMAT_IID_VERSION));
         mRecords << rec;
         return;
     }
@@ -113,7 +112,8 @@ void PluginManager::consider(const QString &path)
     }
     if (LabelFormatPlugin *other = labelFormatById(format->formatId())) {
         Q_UNUSED(other);
-        rec.problem = Tr::tr("provides the format \"%1\", which an earlier plugin already provides").arg(format->formatId());
+        rec.problem
+            = Tr::tr("provides the format \"%1\", which an earlier plugin already provides").arg(format->formatId());
         mRecords << rec;
         return;
     }

@@ -169,7 +169,8 @@ TEST(LabelFile, FormatsByExtensionAndId)
 
 TEST(LabelFileReal, HtkMonophonesFromJsut)
 {
-    const auto set = readLabelFile(dvtest::dataPath("real/labels/nnmnkwii-jsut-BASIC5000_0001.lab"), LabelFormat::HtkLab);
+    const auto set
+        = readLabelFile(dvtest::dataPath("real/labels/nnmnkwii-jsut-BASIC5000_0001.lab"), LabelFormat::HtkLab);
     const Tier &t = set.tiers.at(0);
     EXPECT_EQ(t.name, "phones");
     EXPECT_EQ(t.intervals[0], (Interval{0, 0.3125, "silB"}));
@@ -224,7 +225,8 @@ TEST(LabelFileReal, MfaTranscriptsAreTranscriptsNotTimedLabels)
     ASSERT_GT(words.size(), 10u);
     EXPECT_EQ(words[0], "this");
     // The transcript is what MFA aligned: its words are the TextGrid's non-empty words.
-    const auto grid = readLabelFile(dvtest::dataPath("real/labels/mfa-acoustic_corpus.TextGrid"), LabelFormat::TextGrid);
+    const auto grid
+        = readLabelFile(dvtest::dataPath("real/labels/mfa-acoustic_corpus.TextGrid"), LabelFormat::TextGrid);
     const auto aligned = grid.tiers[std::size_t(grid.wordsTier())].labels();
     EXPECT_EQ(aligned.front(), words.front());
     EXPECT_EQ(aligned.back(), words.back());

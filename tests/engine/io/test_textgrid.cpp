@@ -127,8 +127,9 @@ TEST(TextGrid, ReadsShortFormatAndLegacyHeader)
     EXPECT_EQ(set.tiers[0].intervals[1].start, 0.25);
     EXPECT_EQ(set.tiers[0].intervals[2].label, "c");
 
-    const std::string legacy = replaced(replaced(kShort, "File type = \"ooTextFile\"", "File type = \"ooTextFile short\""),
-                                        "Object class = \"TextGrid\"", "\"TextGrid\"");
+    const std::string legacy
+        = replaced(replaced(kShort, "File type = \"ooTextFile\"", "File type = \"ooTextFile short\""),
+                   "Object class = \"TextGrid\"", "\"TextGrid\"");
     EXPECT_EQ(parseTextGrid(legacy, "legacy.TextGrid"), set);
 }
 

@@ -82,8 +82,8 @@ TEST(Video, NtscMpeg4RandomAccessIsFrameAccurate)
     dvtest::TempDir dir;
     const auto path = dir / "ntsc.mp4";
     const std::string cmd = "ffmpeg -nostdin -loglevel error -f lavfi -i testsrc=size=160x120:rate=30000/1001 "
-                            "-frames:v 150 -c:v mpeg4 -g 24 -bf 2 -q:v 4 '" +
-                            path.string() + "'";
+                            "-frames:v 150 -c:v mpeg4 -g 24 -bf 2 -q:v 4 '"
+        + path.string() + "'";
     ASSERT_EQ(std::system(cmd.c_str()), 0) << "ffmpeg (installed by packaging/install-deps.sh) failed: " << cmd;
     const auto info = dv::probeVideo(path);
     EXPECT_EQ(info.fps, dv::TimeBase(30000, 1001));
@@ -138,9 +138,9 @@ TEST(Audio, ReadsWavExactlyAndResamples)
     std::string bytes((std::istreambuf_iterator<char>(in)), {});
     const auto data = bytes.find("data");
     ASSERT_NE(data, std::string::npos);
-    const std::uint32_t size = std::uint32_t(std::uint8_t(bytes[data + 4])) | std::uint32_t(std::uint8_t(bytes[data + 5])) << 8 |
-                               std::uint32_t(std::uint8_t(bytes[data + 6])) << 16 |
-                               std::uint32_t(std::uint8_t(bytes[data + 7])) << 24;
+    const std::uint32_t size = std::uint32_t(std::uint8_t(bytes[data + 4]))
+        | std::uint32_t(std::uint8_t(bytes[data + 5])) << 8 | std::uint32_t(std::uint8_t(bytes[data + 6])) << 16
+        | std::uint32_t(std::uint8_t(bytes[data + 7])) << 24;
     EXPECT_EQ(a.frameCount(), std::int64_t(size / 2));
     // The first sample, decoded by hand.
     const auto first = std::int16_t(std::uint16_t(std::uint8_t(bytes[data + 8]) | std::uint8_t(bytes[data + 9]) << 8));

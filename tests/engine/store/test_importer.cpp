@@ -64,7 +64,8 @@ TEST(Importer, GridClipsImportWithTheirOwnFrameRate)
     EXPECT_TRUE(u.audioPath.empty()) << "the sound comes from the video's own track";
     ASSERT_EQ(u.tiers.tiers.size(), 1u);
     EXPECT_EQ(u.tiers.wordsTier(), 0);
-    EXPECT_EQ(u.tiers.tiers[0].labels(), (std::vector<std::string>{"sil", "set", "white", "with", "p", "two", "soon", "sil"}));
+    EXPECT_EQ(u.tiers.tiers[0].labels(),
+              (std::vector<std::string>{"sil", "set", "white", "with", "p", "two", "soon", "sil"}));
     const auto info = p->summary();
     EXPECT_EQ(info.totalFrames, 150);
     EXPECT_EQ(info.frameRates, (std::vector<std::string>{"25 fps"}));
@@ -96,8 +97,9 @@ TEST(Importer, MontrealAlignerOutputWithItsTranscript)
 TEST(Importer, TimitPhnAndWrdMakeOneUtterance)
 {
     dvtest::TempDir dir;
-    dir.write("sa1.phn", "0 3050 h#\n3050 4559 sh\n4559 5723 ix\n5723 6642 hv\n6642 8772 eh\n8772 9190 dcl\n"
-                         "9190 10337 jh\n10337 11517 ih\n11517 12500 h#\n");
+    dir.write("sa1.phn",
+              "0 3050 h#\n3050 4559 sh\n4559 5723 ix\n5723 6642 hv\n6642 8772 eh\n8772 9190 dcl\n"
+              "9190 10337 jh\n10337 11517 ih\n11517 12500 h#\n");
     dir.write("sa1.wrd", "3050 5723 she\n5723 10337 had\n10337 11517 your\n");
     const auto plan = dv::planFolderImport(dir.path());
     ASSERT_EQ(plan.sources.size(), 1u);
@@ -114,8 +116,9 @@ TEST(Importer, TimitPhnAndWrdMakeOneUtterance)
 TEST(Importer, MasterLabelFileEntriesFindTheirUtterances)
 {
     dvtest::TempDir dir;
-    dir.write("a.TextGrid", "File type = \"ooTextFile\"\nObject class = \"TextGrid\"\n0\n1\n<exists>\n1\n"
-                            "\"IntervalTier\"\n\"words\"\n0\n1\n1\n0\n1\n\"hello\"\n");
+    dir.write("a.TextGrid",
+              "File type = \"ooTextFile\"\nObject class = \"TextGrid\"\n0\n1\n<exists>\n1\n"
+              "\"IntervalTier\"\n\"words\"\n0\n1\n1\n0\n1\n\"hello\"\n");
     dir.write("all.mlf", "#!MLF!#\n\"*/a.lab\"\n0 5000000 hh\n5000000 10000000 ow\n.\n\"*/zzz.lab\"\n0 100 x\n.\n");
     const auto plan = dv::planFolderImport(dir.path());
     ASSERT_EQ(plan.sources.size(), 1u);

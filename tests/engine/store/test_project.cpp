@@ -130,7 +130,8 @@ TEST(Project, RefusesDuplicatesBadFilesAndNewerFormats)
     EXPECT_NE(messageOf([&] { p->addUtterance(makeUtterance("s1")); }).find("already holds an utterance named \"s1\""),
               std::string::npos);
     EXPECT_NE(messageOf([&] { Project::create(dir / "p.dvproj"); }).find("already exists"), std::string::npos);
-    EXPECT_NE(messageOf([&] { Project::open(dir / "missing.dvproj"); }).find("no such project file"), std::string::npos);
+    EXPECT_NE(messageOf([&] { Project::open(dir / "missing.dvproj"); }).find("no such project file"),
+              std::string::npos);
     p.reset();
 
     const auto text = dir.write("notes.dvproj", "just some text, not a database at all, long enough to matter......");
@@ -223,7 +224,8 @@ TEST(Project, SigkillDuringBatchImportKeepsEveryCommittedUtterance)
         std::snprintf(name, sizeof name, "utt%03d.TextGrid", i);
         std::ofstream out(folder / name);
         out << "File type = \"ooTextFile\"\nObject class = \"TextGrid\"\n\n0\n2\n<exists>\n1\n"
-               "\"IntervalTier\"\n\"phones\"\n0\n2\n4\n0\n0.5\n\"sil\"\n0.5\n1\n\"m\"\n1\n1.5\n\"aa\"\n1.5\n2\n\"sil\"\n";
+               "\"IntervalTier\"\n\"phones\"\n0\n2\n4\n0\n0.5\n\"sil\"\n0.5\n1\n\"m\"\n1\n1.5\n\"aa\"\n1."
+               "5\n2\n\"sil\"\n";
     }
 
     int progress[2];

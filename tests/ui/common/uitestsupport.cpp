@@ -38,8 +38,8 @@ QString makeGridProject(const QTemporaryDir &dir)
     dv::Tier phones = dv::Tier::intervalTier("phones", words.xmin, words.xmax);
     phones.intervals.clear();
     const std::map<std::string, std::vector<std::string>> lexicon{
-        {"sil", {"sil"}},        {"set", {"s", "eh", "t"}}, {"white", {"w", "ay", "t"}}, {"with", {"w", "ih", "th"}},
-        {"p", {"p", "iy"}},      {"two", {"t", "uw"}},      {"soon", {"s", "uw", "n"}}};
+        {"sil", {"sil"}},   {"set", {"s", "eh", "t"}}, {"white", {"w", "ay", "t"}}, {"with", {"w", "ih", "th"}},
+        {"p", {"p", "iy"}}, {"two", {"t", "uw"}},      {"soon", {"s", "uw", "n"}}};
     for (const dv::Interval &w : words.intervals) {
         const auto &ph = lexicon.at(w.label);
         const double step = (w.end - w.start) / double(ph.size());

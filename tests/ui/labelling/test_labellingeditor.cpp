@@ -212,8 +212,9 @@ void test_LabellingEditor::tabPlaysTheSelectionAndTheVideoFollows()
     const Tier words = storedTier(kWords);
     const Interval &with = words.intervals[3];
     QCOMPARE(with.label, std::string("with"));
-    QTest::mouseClick(mTimeline, Qt::LeftButton, {},
-                      QPoint(int(mTimeline->timeToX(0.5 * (with.start + with.end))), mTimeline->tierRect(kWords).center().y()));
+    QTest::mouseClick(
+        mTimeline, Qt::LeftButton, {},
+        QPoint(int(mTimeline->timeToX(0.5 * (with.start + with.end))), mTimeline->tierRect(kWords).center().y()));
     QSignalSpy frames(playback, &Playback::frameChanged);
     QTest::keyClick(mTimeline, Qt::Key_Tab);
     QVERIFY(playback->isPlaying());
@@ -249,8 +250,9 @@ void test_LabellingEditor::screenshots()
     // Select a phone so the shot shows a selection, a cursor and the frame there.
     const Tier phones = storedTier(kPhones);
     const Interval &iv = phones.intervals[9];
-    QTest::mouseClick(mTimeline, Qt::LeftButton, {},
-                      QPoint(int(mTimeline->timeToX(0.5 * (iv.start + iv.end))), mTimeline->tierRect(kPhones).center().y()));
+    QTest::mouseClick(
+        mTimeline, Qt::LeftButton, {},
+        QPoint(int(mTimeline->timeToX(0.5 * (iv.start + iv.end))), mTimeline->tierRect(kPhones).center().y()));
     const QImage labelling = dvtest::screenshot(mWindow.get(), QStringLiteral("labelling-editor"));
     QVERIFY(!labelling.isNull());
     // The video frame really is drawn: the video view is not a flat fill.

@@ -16,10 +16,7 @@ struct Image
 
     bool isNull() const noexcept { return width <= 0 || height <= 0; }
     std::uint8_t *row(int y) { return pixels.data() + std::size_t(y) * std::size_t(width * channels); }
-    const std::uint8_t *row(int y) const
-    {
-        return pixels.data() + std::size_t(y) * std::size_t(width * channels);
-    }
+    const std::uint8_t *row(int y) const { return pixels.data() + std::size_t(y) * std::size_t(width * channels); }
 };
 
 } // namespace dv

@@ -20,8 +20,8 @@ enum class PhoneClass {
     Fricative,
     Nasal,
     Semivowel, // liquids and glides: l r w y, and the aspirates hh hv
-    Closure,   // TIMIT stop closures: bcl dcl gcl pcl tcl kcl
-    Silence,   // pau, epi, h# and the aligners' spellings of silence
+    Closure, // TIMIT stop closures: bcl dcl gcl pcl tcl kcl
+    Silence, // pau, epi, h# and the aligners' spellings of silence
 };
 
 // Where the main visible constriction is; used by the sample corpus and by analyses that
@@ -41,7 +41,7 @@ enum class Place {
 
 struct PhoneInfo
 {
-    std::string_view label;  // TIMIT spelling, lower case: "ah", "ax-h", "h#"
+    std::string_view label; // TIMIT spelling, lower case: "ah", "ax-h", "h#"
     PhoneClass phoneClass;
     Place place;
     std::string_view fold39; // its label in the 39-phone set; empty for q (deleted)
@@ -52,7 +52,7 @@ struct PhoneInfo
 struct Phone
 {
     const PhoneInfo *info = nullptr; // never null in a Phone returned by PhoneSet
-    int stress = -1;                 // 0, 1, 2 from an Arpabet digit; -1 when absent
+    int stress = -1; // 0, 1, 2 from an Arpabet digit; -1 when absent
 };
 
 class PhoneSet

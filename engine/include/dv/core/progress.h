@@ -13,8 +13,7 @@ using ProgressCallback = std::function<bool(double fraction, std::string_view st
 
 // Thrown when a ProgressCallback asked to stop.
 struct Cancelled
-{
-};
+{ };
 
 // Calls `progress` if set and throws Cancelled if it says stop.
 inline void reportProgress(const ProgressCallback &progress, double fraction, std::string_view step)

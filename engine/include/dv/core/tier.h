@@ -47,7 +47,7 @@ public:
     double xmin = 0.0;
     double xmax = 0.0;
     std::vector<Interval> intervals; // kind == Interval
-    std::vector<Point> points;       // kind == Point
+    std::vector<Point> points; // kind == Point
 
     bool isInterval() const noexcept { return kind == TierKind::Interval; }
     // Number of intervals or points.

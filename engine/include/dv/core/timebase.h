@@ -17,8 +17,7 @@ public:
     constexpr TimeBase(std::int64_t num, std::int64_t den) noexcept
         : mNum(num)
         , mDen(den)
-    {
-    }
+    { }
 
     static constexpr TimeBase ntsc() noexcept { return {30000, 1001}; }
 

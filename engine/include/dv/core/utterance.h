@@ -12,7 +12,7 @@ namespace dv {
 struct Utterance
 {
     std::int64_t id = 0; // row id in the project; 0 until stored
-    std::string name;    // unique within a project; usually the media file's base name
+    std::string name; // unique within a project; usually the media file's base name
 
     // Absolute paths in memory; the project stores them relative to its own folder.
     // Either may be empty (labels without video, or a video with its own audio track).
@@ -22,9 +22,9 @@ struct Utterance
     std::string labelPath;
 
     TimeBase fps = TimeBase::ntsc(); // the video's own rate (GRID: 25; the paper: 30000/1001)
-    std::int64_t frameCount = 0;     // exact number of decodable video frames
-    double duration = 0.0;           // seconds: video duration, else label extent
-    int width = 0;                   // video frame size in pixels (0 without video)
+    std::int64_t frameCount = 0; // exact number of decodable video frames
+    double duration = 0.0; // seconds: video duration, else label extent
+    int width = 0; // video frame size in pixels (0 without video)
     int height = 0;
 
     std::string transcript; // orthographic transcript, when one came with the labels
@@ -44,7 +44,7 @@ struct UtteranceSummary
     std::int64_t frameCount = 0;
     double duration = 0.0;
     int phoneCount = 0; // non-silent intervals of the phones tier
-    int wordCount = 0;  // non-silent intervals of the words tier
+    int wordCount = 0; // non-silent intervals of the words tier
     int tierCount = 0;
     bool synthetic = false;
 };

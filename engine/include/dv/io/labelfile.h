@@ -14,21 +14,21 @@
 namespace dv::io {
 
 enum class LabelFormat {
-    TextGrid,     // .TextGrid
-    TimitPhn,     // .phn (phones, samples)
-    TimitWrd,     // .wrd (words, samples)
-    HtkLab,       // .lab (100 ns)
-    HtkMlf,       // .mlf
+    TextGrid, // .TextGrid
+    TimitPhn, // .phn (phones, samples)
+    TimitWrd, // .wrd (words, samples)
+    HtkLab, // .lab (100 ns)
+    HtkMlf, // .mlf
     FestivalSegs, // .segs, .seg
-    GridAlign,    // .align (GRID corpus words, 1/25000 s)
+    GridAlign, // .align (GRID corpus words, 1/25000 s)
 };
 
 struct LabelFormatInfo
 {
     LabelFormat format;
-    std::string_view id;          // for --format: "textgrid", "phn", "wrd", "lab", "mlf", "segs", "align"
+    std::string_view id; // for --format: "textgrid", "phn", "wrd", "lab", "mlf", "segs", "align"
     std::string_view description; // "Praat TextGrid"
-    std::string_view extension;   // ".TextGrid"
+    std::string_view extension; // ".TextGrid"
 };
 
 std::span<const LabelFormatInfo> labelFormats();

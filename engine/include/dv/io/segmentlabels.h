@@ -27,8 +27,8 @@ void writeTimit(const std::filesystem::path &path, const Tier &tier, double samp
 // HTS full-context labels ("x^y-ao+th=er@...") can be reduced to their central phone.
 struct HtkReadOptions
 {
-    double unitsPerSecond = 1e7;  // HTK: 100 ns. GRID .align: 25000.
-    bool centralPhone = false;    // reduce HTS full-context labels to the phone between - and +
+    double unitsPerSecond = 1e7; // HTK: 100 ns. GRID .align: 25000.
+    bool centralPhone = false; // reduce HTS full-context labels to the phone between - and +
     std::string tierName = "phones";
 };
 Tier parseHtkLab(std::string_view bytes, const std::string &fileName, const HtkReadOptions &options = {});
@@ -44,15 +44,14 @@ bool htsCentralPhone(std::string_view label, std::string *phone);
 struct MlfEntry
 {
     std::string pattern; // as written: "*/sa1.lab"
-    std::string name;    // the pattern's base name without extension: "sa1"
+    std::string name; // the pattern's base name without extension: "sa1"
     Tier tier;
 };
 std::vector<MlfEntry> parseHtkMlf(std::string_view bytes, const std::string &fileName,
                                   const HtkReadOptions &options = {});
 std::vector<MlfEntry> readHtkMlf(const std::filesystem::path &path, const HtkReadOptions &options = {});
 std::string formatHtkMlf(const std::vector<MlfEntry> &entries, double unitsPerSecond = 1e7);
-void writeHtkMlf(const std::filesystem::path &path, const std::vector<MlfEntry> &entries,
-                 double unitsPerSecond = 1e7);
+void writeHtkMlf(const std::filesystem::path &path, const std::vector<MlfEntry> &entries, double unitsPerSecond = 1e7);
 
 // ---- Festival segment files (utt.save.segs / ESPS xlabel): an optional header ending in a
 // line "#", then "end_time colour label" per segment, in seconds.

@@ -28,8 +28,7 @@ TierSet readTextGrid(const std::filesystem::path &path);
 // `fileName` is used in error messages only. `bytes` may carry a byte-order mark.
 TierSet parseTextGrid(std::string_view bytes, const std::string &fileName);
 
-void writeTextGrid(const std::filesystem::path &path, const TierSet &tiers,
-                   const TextGridWriteOptions &options = {});
+void writeTextGrid(const std::filesystem::path &path, const TierSet &tiers, const TextGridWriteOptions &options = {});
 // The file's bytes, encoded as `options` says.
 std::string formatTextGrid(const TierSet &tiers, const TextGridWriteOptions &options = {});
 

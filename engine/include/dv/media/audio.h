@@ -22,8 +22,8 @@ struct AudioBuffer
 
 struct AudioReadOptions
 {
-    bool mono = true;    // mix down to one channel
-    int sampleRate = 0;  // resample to this rate; 0 keeps the file's rate
+    bool mono = true; // mix down to one channel
+    int sampleRate = 0; // resample to this rate; 0 keeps the file's rate
 };
 
 // Decodes the first audio stream of `path` (a WAV, FLAC, ... file or a video with sound).

@@ -20,12 +20,12 @@ namespace dv {
 struct VideoInfo
 {
     TimeBase fps = TimeBase::ntsc(); // the stream's own rate, as a rational
-    std::int64_t frameCount = 0;     // exact: counted, not estimated from the duration
+    std::int64_t frameCount = 0; // exact: counted, not estimated from the duration
     int width = 0;
     int height = 0;
-    double duration = 0.0;           // frameCount / fps
-    bool hasAudio = false;           // the file carries an audio stream
-    std::string codec;               // "mpeg1video", "h264", ...
+    double duration = 0.0; // frameCount / fps
+    bool hasAudio = false; // the file carries an audio stream
+    std::string codec; // "mpeg1video", "h264", ...
 };
 
 // Reads the container and counts the video packets (no decoding). Throws dv::Error naming

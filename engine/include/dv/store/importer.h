@@ -11,6 +11,7 @@
 #include "dv/io/labelfile.h"
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -18,23 +19,34 @@ namespace dv {
 
 class Project;
 
+// Label formats from outside the engine (the studio's plugins): the file extensions they
+// take (".eaf", lower case) and a reader that throws dv::Error naming the file and line.
+struct ExternalLabelFormats
+{
+    std::vector<std::string> extensions;
+    std::function<TierSet(const std::filesystem::path &)> read;
+
+    bool handles(const std::filesystem::path &path) const;
+};
+
 // The files that make one utterance.
 struct ImportSource
 {
-    std::string name;                          // the utterance name (default: the video's base name)
-    std::filesystem::path video;               // may be empty
-    std::filesystem::path audio;               // may be empty: a companion WAV/FLAC or the video's track
+    std::string name; // the utterance name (default: the video's base name)
+    std::filesystem::path video; // may be empty
+    std::filesystem::path audio; // may be empty: a companion WAV/FLAC or the video's track
     std::vector<std::filesystem::path> labels; // label files; all their tiers are merged
-    std::filesystem::path transcript;          // an orthographic transcript (MFA .lab / .txt)
-    std::vector<Tier> extraTiers;              // tiers from a master label file entry
+    std::filesystem::path transcript; // an orthographic transcript (MFA .lab / .txt)
+    std::vector<Tier> extraTiers; // tiers from a master label file entry
 };
 
 struct ImportOptions
 {
     bool replaceExisting = false; // re-import an utterance whose name exists; else skip it
-    bool requireLabels = false;   // refuse sources without labels
-    bool synthetic = false;       // mark the utterances as synthetic (sample corpus)
+    bool requireLabels = false; // refuse sources without labels
+    bool synthetic = false; // mark the utterances as synthetic (sample corpus)
     io::LabelReadOptions labels;
+    ExternalLabelFormats external; // formats beyond the built-in ones
 
     // False with a reason when the options contradict themselves.
     bool isValid(std::string *error) const;
@@ -50,11 +62,12 @@ struct ImportPlan
 // label files (.TextGrid, .phn + .wrd, .lab, .segs, .align; entries of .mlf files by
 // name). A .lab that holds only words is taken as the transcript. Throws dv::Error when
 // the folder cannot be read.
-ImportPlan planFolderImport(const std::filesystem::path &folder);
+ImportPlan planFolderImport(const std::filesystem::path &folder, const ExternalLabelFormats &external = {});
 
 // One source from explicitly named files, sorted by what they are (video, audio, labels);
 // throws dv::Error for a file of unknown kind or a missing file.
-ImportSource sourceFromFiles(const std::vector<std::filesystem::path> &files);
+ImportSource sourceFromFiles(const std::vector<std::filesystem::path> &files,
+                             const ExternalLabelFormats &external = {});
 
 // Reads the labels and probes the media of `source` into an utterance ready to store;
 // *warnings receives remarks such as "labels end 0.8 s after the video". Throws dv::Error
@@ -76,7 +89,7 @@ struct ImportSummary
 
 // Imports every source, each in its own transaction. Failures are reported in the summary
 // and do not stop the others. `progress` may cancel between utterances.
-ImportSummary importSources(Project &project, const std::vector<ImportSource> &sources,
-                            const ImportOptions &options, const ProgressCallback &progress = {});
+ImportSummary importSources(Project &project, const std::vector<ImportSource> &sources, const ImportOptions &options,
+                            const ProgressCallback &progress = {});
 
 } // namespace dv

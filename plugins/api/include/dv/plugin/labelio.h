@@ -10,11 +10,12 @@
 namespace dv {
 
 class PluginManager;
+struct ExternalLabelFormats;
 
 struct LabelFormatDescription
 {
-    QString id;          // "textgrid", "eaf"
-    QString name;        // for people, translated
+    QString id; // "textgrid", "eaf"
+    QString name; // for people, translated
     QStringList extensions; // without the dot
     bool canRead = true;
     bool canWrite = true;
@@ -40,6 +41,9 @@ public:
     // the phones tier). `utteranceName` and `mediaPath` are recorded where formats can.
     bool write(const QString &path, const QString &formatId, const TierSet &tiers, const QString &tierName,
                const QString &utteranceName, const QString &mediaPath, QString *error) const;
+
+    // The plugins' readable formats, for the engine's importer.
+    ExternalLabelFormats externalFormats() const;
 
 private:
     const PluginManager *mPlugins;

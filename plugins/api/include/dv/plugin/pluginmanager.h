@@ -21,12 +21,12 @@ namespace dv {
 
 struct PluginRecord
 {
-    QString path;       // the plugin file
-    QString name;       // from plugin.json, or the file name
-    QString iid;        // as the plugin declares it
-    QString version;    // the plugin's own version, from plugin.json
+    QString path; // the plugin file
+    QString name; // from plugin.json, or the file name
+    QString iid; // as the plugin declares it
+    QString version; // the plugin's own version, from plugin.json
     bool loaded = false;
-    QString problem;    // why it was not loaded, translated; empty when loaded
+    QString problem; // why it was not loaded, translated; empty when loaded
 };
 
 class PluginManager

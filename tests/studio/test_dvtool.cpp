@@ -1,0 +1,210 @@
+// dvtool as a user meets it: help, version, usage errors, and a whole import / info /
+// export cycle on the real GRID clips, run as a separate process.
+
+#include "uitestsupport.h"
+
+#include <QDir>
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QTest>
+
+namespace {
+
+struct Run
+{
+    int code = -1;
+    QString out;
+    QString err;
+};
+
+Run dvtool(const QStringList &args, const QString &workDir = {})
+{
+    QProcess p;
+    if (!workDir.isEmpty())
+        p.setWorkingDirectory(workDir);
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert(QStringLiteral("DV_LANGUAGE"), QStringLiteral("en"));
+    p.setProcessEnvironment(env);
+    p.start(QStringLiteral(DVTOOL_PATH), args);
+    p.waitForFinished(60000);
+    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, QString::fromUtf8(p.readAllStandardOutput()),
+            QString::fromUtf8(p.readAllStandardError())};
+}
+
+QString copyReal(const QTemporaryDir &dir, const char *from, const QString &to)
+{
+    const QString target = dir.filePath(to);
+    QDir().mkpath(QFileInfo(target).absolutePath());
+    QFile::copy(QStringLiteral(DV_TEST_DATA_DIR) + QLatin1Char('/') + QLatin1String(from), target);
+    return target;
+}
+
+} // namespace
+
+class test_Dvtool : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void helpAndVersion();
+    void everyCommandHasHelp_data();
+    void everyCommandHasHelp();
+    void badCommandLinesSayWhatToDo();
+    void importInfoExportCycle();
+    void malformedLabelsAreNamedWithTheirLine();
+};
+
+void test_Dvtool::helpAndVersion()
+{
+    const Run help = dvtool({QStringLiteral("--help")});
+    QCOMPARE(help.code, 0);
+    QVERIFY(help.out.startsWith(QStringLiteral("Usage: dvtool COMMAND")));
+    for (const char *cmd : {"new", "import", "info", "labels", "formats", "plugins"})
+        QVERIFY2(help.out.contains(QStringLiteral("\n  %1 ").arg(QLatin1String(cmd))), cmd);
+    QVERIFY(help.err.isEmpty());
+    const Run version = dvtool({QStringLiteral("--version")});
+    QCOMPARE(version.code, 0);
+    QVERIFY(version.out.startsWith(QStringLiteral("dvtool (DV Studio) 0.")));
+    // "help import" is "import --help".
+    QCOMPARE(dvtool({QStringLiteral("help"), QStringLiteral("import")}).out,
+             dvtool({QStringLiteral("import"), QStringLiteral("--help")}).out);
+}
+
+void test_Dvtool::everyCommandHasHelp_data()
+{
+    QTest::addColumn<QString>("command");
+    for (const char *cmd : {"new", "import", "info", "labels", "formats", "plugins"})
+        QTest::newRow(cmd) << QString::fromLatin1(cmd);
+}
+
+void test_Dvtool::everyCommandHasHelp()
+{
+    QFETCH(QString, command);
+    const Run r = dvtool({command, QStringLiteral("--help")});
+    QCOMPARE(r.code, 0);
+    QVERIFY(r.out.startsWith(QStringLiteral("Usage: dvtool %1").arg(command)));
+    QVERIFY(r.out.contains(QStringLiteral("-h, --help")));
+    // No line of the help is wider than a terminal.
+    for (const QString &line : r.out.split(QLatin1Char('\n')))
+        QVERIFY2(line.size() <= 100, qPrintable(line));
+}
+
+void test_Dvtool::badCommandLinesSayWhatToDo()
+{
+    QTemporaryDir dir;
+    Run r = dvtool({});
+    QCOMPARE(r.code, 2);
+    QVERIFY(r.err.contains(QStringLiteral("Usage:")));
+
+    r = dvtool({QStringLiteral("frobnicate")});
+    QCOMPARE(r.code, 2);
+    QCOMPARE(r.err, QStringLiteral("dvtool: no command 'frobnicate'\nTry 'dvtool --help' for the list of commands.\n"));
+
+    r = dvtool({QStringLiteral("info"), QStringLiteral("--bogus"), QStringLiteral("x.dvproj")});
+    QCOMPARE(r.code, 2);
+    QCOMPARE(r.err, QStringLiteral("dvtool info: unknown option '--bogus'\nTry 'dvtool info --help' for more information.\n"));
+
+    r = dvtool({QStringLiteral("import")});
+    QCOMPARE(r.code, 2);
+    QVERIFY(r.err.startsWith(QStringLiteral("dvtool import: missing PROJECT\n")));
+
+    r = dvtool({QStringLiteral("labels"), QStringLiteral("p.dvproj"), QStringLiteral("u"), QStringLiteral("--format")});
+    QCOMPARE(r.code, 2);
+    QVERIFY(r.err.startsWith(QStringLiteral("dvtool labels: --format needs a value (FORMAT)")));
+
+    r = dvtool({QStringLiteral("info"), QStringLiteral("a"), QStringLiteral("b")});
+    QCOMPARE(r.code, 2);
+    QVERIFY(r.err.startsWith(QStringLiteral("dvtool info: unexpected argument 'b'")));
+
+    // Failures of the work itself: exit 1, one line naming the file.
+    const QString missing = dir.filePath(QStringLiteral("missing.dvproj"));
+    r = dvtool({QStringLiteral("info"), missing});
+    QCOMPARE(r.code, 1);
+    QCOMPARE(r.err, QStringLiteral("dvtool info: %1: no such project file\n").arg(missing));
+
+    const QString project = dir.filePath(QStringLiteral("p.dvproj"));
+    QCOMPARE(dvtool({QStringLiteral("new"), project}).code, 0);
+    r = dvtool({QStringLiteral("new"), project});
+    QCOMPARE(r.code, 1);
+    QVERIFY(r.err.contains(QStringLiteral("already exists")));
+    QCOMPARE(dvtool({QStringLiteral("new"), QStringLiteral("--force"), project}).code, 0);
+
+    r = dvtool({QStringLiteral("labels"), project, QStringLiteral("u"), QStringLiteral("--out"), dir.filePath(QStringLiteral("x.zzz"))});
+    QCOMPARE(r.code, 2);
+    QVERIFY(r.err.contains(QStringLiteral("cannot tell the format from")));
+}
+
+void test_Dvtool::importInfoExportCycle()
+{
+    QTemporaryDir dir;
+    copyReal(dir, "real/video/grid-id2_vcd_swwp2s.mpg", QStringLiteral("media/swwp2s.mpg"));
+    copyReal(dir, "real/video/grid-swwp2s.align", QStringLiteral("media/swwp2s.align"));
+    copyReal(dir, "real/video/grid-bbaf2n.mpg", QStringLiteral("media/bbaf2n.mpg"));
+    const QString project = dir.filePath(QStringLiteral("grid.dvproj"));
+    QCOMPARE(dvtool({QStringLiteral("new"), project}).code, 0);
+    Run r = dvtool({QStringLiteral("import"), project, dir.filePath(QStringLiteral("media"))});
+    QCOMPARE(r.code, 0);
+    QVERIFY(r.out.contains(QStringLiteral("imported 2 utterance")));
+    QVERIFY(r.err.contains(QStringLiteral("bbaf2n: no label file")));
+
+    r = dvtool({QStringLiteral("info"), QStringLiteral("--json"), project});
+    QCOMPARE(r.code, 0);
+    const QJsonObject info = QJsonDocument::fromJson(r.out.toUtf8()).object();
+    QCOMPARE(info.value(QStringLiteral("utterances")).toInt(), 2);
+    QCOMPARE(info.value(QStringLiteral("frames")).toInt(), 150);
+    QCOMPARE(info.value(QStringLiteral("frameRates")).toArray().first().toString(), QStringLiteral("25 fps"));
+    QCOMPARE(info.value(QStringLiteral("words")).toInt(), 6);
+
+    // Export in every writable format, then import the exports into a fresh project.
+    const QString exports = dir.filePath(QStringLiteral("exports"));
+    QDir().mkpath(exports);
+    for (const char *ext : {"TextGrid", "eaf", "wrd", "lab", "segs"}) {
+        const QString out = exports + QStringLiteral("/swwp2s.%1").arg(QLatin1String(ext));
+        r = dvtool({QStringLiteral("labels"), project, QStringLiteral("swwp2s"), QStringLiteral("--out"), out,
+                    QStringLiteral("--tier"), QStringLiteral("words")});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QVERIFY(QFileInfo(out).size() > 20);
+    }
+    QFile tg(exports + QStringLiteral("/swwp2s.TextGrid"));
+    QVERIFY(tg.open(QIODevice::ReadOnly));
+    const QByteArray grid = tg.readAll();
+    QVERIFY(grid.contains("text = \"white\""));
+    QVERIFY(grid.contains("xmin = 0.77"));
+
+    // The TextGrid and the ELAN file come back with the same words and times.
+    for (const char *ext : {"TextGrid", "eaf"}) {
+        const QString p2 = dir.filePath(QStringLiteral("back-%1.dvproj").arg(QLatin1String(ext)));
+        QCOMPARE(dvtool({QStringLiteral("new"), p2}).code, 0);
+        r = dvtool({QStringLiteral("import"), p2, exports + QStringLiteral("/swwp2s.%1").arg(QLatin1String(ext))});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        const QString again = dir.filePath(QStringLiteral("again-%1.TextGrid").arg(QLatin1String(ext)));
+        QCOMPARE(dvtool({QStringLiteral("labels"), p2, QStringLiteral("swwp2s"), QStringLiteral("--out"), again}).code, 0);
+        QFile f(again);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        QCOMPARE(f.readAll(), grid);
+    }
+}
+
+void test_Dvtool::malformedLabelsAreNamedWithTheirLine()
+{
+    QTemporaryDir dir;
+    const QString project = dir.filePath(QStringLiteral("p.dvproj"));
+    QCOMPARE(dvtool({QStringLiteral("new"), project}).code, 0);
+    const QString bad = dir.filePath(QStringLiteral("bad.phn"));
+    QFile f(bad);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write("0 1600 h#\n1600 3200 sh\n3000 4000 iy\n");
+    f.close();
+    const Run r = dvtool({QStringLiteral("import"), project, bad});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains(QStringLiteral("%1:3: segment \"iy\" starts (3000) before the previous segment ends").arg(bad)),
+             qPrintable(r.err));
+    QVERIFY(r.out.contains(QStringLiteral("1 failed")));
+}
+
+QTEST_GUILESS_MAIN(test_Dvtool)
+#include "test_dvtool.moc"

@@ -1,0 +1,1033 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="en_US">
+<context>
+    <name>dv::AddBoundary</name>
+    <message>
+        <source>Add Boundary</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>dv::CorpusEditor</name>
+    <message>
+        <source>Corpus</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Import...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Import videos, audio and label files into the project</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Label Utterance</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open the selected utterance in the labelling editor</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No project is open. Use File &gt; New or File &gt; Open.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%n utterance(s), %1 s, %2 phones</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n synthetic (made by the sample-corpus generator)</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The project is empty. Import videos and label files with Import (Ctrl+I).</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>dv::ElanPlugin</name>
+    <message>
+        <source>not well-formed XML: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the file is empty</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not an ELAN document: the root element is &lt;%1&gt;, not &lt;ANNOTATION_DOCUMENT&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>time units &quot;%1&quot; are not supported (only milliseconds)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a TIME_SLOT without TIME_SLOT_ID</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>TIME_VALUE &quot;%1&quot; of time slot %2 is not a whole number of milliseconds</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a TIER without TIER_ID</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>annotation %1 lacks TIME_SLOT_REF1 or TIME_SLOT_REF2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>reference annotation %1 lacks ANNOTATION_REF</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>annotation references form a cycle at %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>reference to annotation %1, which does not exist</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>annotation %1 refers to time slot %2, which does not exist</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>annotation %1 on tier &quot;%2&quot; ends (%3 ms) before or where it starts (%4 ms)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>annotations on tier &quot;%1&quot; overlap at %2 ms</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>ELAN annotation document</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: no such file</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: cannot be opened: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: cannot be written: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>dv::ImportDialog</name>
+    <message>
+        <source>Replace utterances that are already in the project</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Skip videos that have no label file</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Import into %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose &amp;Folder...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose F&amp;iles...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose a folder to import every utterance in it (clip.mp4, clip.wav and clip.TextGrid make the utterance &quot;clip&quot;), or the files of one utterance: a video, an optional WAV or FLAC file, and label files.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Utterance</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Video</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Audio</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Labels</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Import</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Import Folder</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Videos, audio and labels (*.mp4 *.m4v *.mov *.avi *.mkv *.webm *.mpg *.mpeg *.wav *.flac *.TextGrid *.phn *.wrd *.lab *.mlf *.segs *.align *.txt);;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>;;All files (*)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Import Files of One Utterance</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%n tier(s) from a master label file</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>transcript %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>(the video&apos;s own track)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%n utterance(s) to import.</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Importing...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Importing %1...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Imported %n utterance(s)</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>, replaced %n</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>, skipped %n already in the project</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>, %n failed</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source> (cancelled)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Import</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>dv::LabelIO</name>
+    <message>
+        <source>Praat TextGrid</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>TIMIT phone labels</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>TIMIT word labels</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>HTK label file</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>HTK master label file</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Festival segment file</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>GRID corpus word alignment</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>All label files (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: unknown label format (by its extension)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no label format &quot;%1&quot; (is its plugin installed?)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the %1 plugin cannot read files</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the %1 plugin cannot write files</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>dv::LabellingEditor</name>
+    <message>
+        <source>Labelling</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The utterance being labelled</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Previous Frame</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Play / Pause</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Next Frame</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Play Selection</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Play the selection (Tab)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Zoom In</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Zoom Out</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Show All</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Zoom to Selection</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Snap to Frames</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Put new and moved boundaries on video frame starts</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export Labels...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No project is open.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The project has no utterances yet. Import some in the corpus editor.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This utterance has no video.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Loading video...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The video %1 cannot be shown.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export Labels of %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export Labels</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Wrote %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>dv::MainWindow</name>
+    <message>
+        <source>History</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;nothing done&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ready</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Some plugins were not loaded: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;New Project...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Open Project...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open &amp;Recent</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Import...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Close Project</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Editors</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 editor (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;About DV Studio</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>About &amp;Qt</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Project</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open Project</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Opened %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>New Project</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>DV Studio projects (*.dvproj);;All files (*)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>DV Studio projects (*.dvproj)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>DV Studio</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 — DV Studio</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>About DV Studio</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;h3&gt;DV Studio %1&lt;/h3&gt;&lt;p&gt;Dynamic visemes from speech video, and speech animation from dynamic visemes, after Taylor, Mahler, Theobald and Matthews, &lt;i&gt;Dynamic Units of Visual Speech&lt;/i&gt; (SCA 2012).&lt;/p&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>dv::MoveBoundary</name>
+    <message>
+        <source>Move Boundary</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>dv::Playback</name>
+    <message>
+        <source>No audio output device: playing without sound</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The audio device refused to play (%1): playing without sound</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>dv::PluginManager</name>
+    <message>
+        <source>not a Qt plugin, or built with another Qt version (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>implements the interface &quot;%1&quot;, which this DV Studio does not know</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>was built for version %1 of the label-format plugin interface; this DV Studio provides version %2. Rebuild the plugin against this version of DV Studio.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>(none)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot be loaded: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>declares the label-format interface but does not implement it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>provides the format &quot;%1&quot;, which an earlier plugin already provides</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>dv::RecentFiles</name>
+    <message>
+        <source>No recent projects</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Clear List</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>dv::RemoveBoundary</name>
+    <message>
+        <source>Remove Boundary</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>dv::RenameInterval</name>
+    <message>
+        <source>Rename Interval</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>dv::TimelineView</name>
+    <message>
+        <source>No utterance selected</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This utterance has no tiers: import a label file for it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>seconds</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>waveform</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Select a tier first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tier &quot;%1&quot; is a point tier; boundaries belong to interval tiers.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>There is already a boundary at %1 s on tier &quot;%2&quot;.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Select a boundary first: click it, or use Shift+Left/Right.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Select an interval first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The boundary cannot move past its neighbours.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>dv::UtteranceTableModel</name>
+    <message>
+        <source>Video: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Audio: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Synthetic: made by the sample-corpus generator</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no video</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no labels</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no phones tier</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>labelled (synthetic)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>labelled</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Utterance</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Duration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Frames</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Frame rate</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Words</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Phones</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Annotation</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>dv::VideoView</name>
+    <message>
+        <source>No video</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>frame %1  ·  %2 s</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>dvtool</name>
+    <message>
+        <source>Try &apos;dvtool %1 --help&apos; for more information.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--%1 needs a number, not &apos;%2&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Show this help and exit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Usage: dvtool COMMAND [OPTIONS] [ARGUMENTS]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The command line of DV Studio: create and inspect projects, import videos and phone labels, and export labels, the same steps the studio runs.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Commands:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Options:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Show the version and exit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Run &apos;dvtool COMMAND --help&apos; for the options of a command.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Usage: dvtool %1 [OPTIONS] %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>dvtool: no command &apos;%1&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>dvtool: unknown option &apos;%1&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Try &apos;dvtool --help&apos; for the list of commands.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unknown option &apos;%1&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--%1 takes no value</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--%1 needs a value (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>an argument</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>missing %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unexpected argument &apos;%1&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--out FILE is required</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot tell the format from &apos;%1&apos;; give --format</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unknown format &apos;%1&apos; (known: %2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 has no utterance &apos;%2&apos; (it has: %3)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>utterance &apos;%1&apos; has no tiers to export</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Wrote %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>read, write</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>read</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>write</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> (plugin)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Plugin folders:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No plugins found.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>loaded   %1 %2 (%3)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>refused  %1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export the labels of an utterance</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Writes the tiers of UTTERANCE to FILE. TextGrid and ELAN files take every tier; the other formats hold one tier, the phones tier unless --tier says otherwise (the words tier for .wrd and .align). The file is replaced only once it has been written completely.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>textgrid, phn, wrd, lab, mlf, segs, align, or a plugin&apos;s (default: by FILE&apos;s extension)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The file to write (required)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The tier to write, for one-tier formats</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>List the label formats this installation reads and writes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Lists the label formats built in and those added by plugins.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>List the plugins found, and why any were refused</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Lists the plugin folders searched (DV_PLUGIN_PATH first, then the installation&apos;s) and each plugin found. Exits with status 1 when a plugin was refused.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Created %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: no videos or label files to import</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>give either one folder or the files of one utterance, not both</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--name applies to the import of one utterance, not a folder</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>warning: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%1: imported %n utterance(s)</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>, replaced %n</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>, skipped %n already present (use --replace to re-import)</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>, %n failed</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>interrupted; the %n utterance(s) imported before are kept</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>name</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>duration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>frames</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>fps</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>phones</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Create an empty project</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Creates the project file PROJECT (conventionally ending in .dvproj). A project is one SQLite file that refers to media by paths relative to itself and holds labels, landmarks, models and results.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Replace PROJECT if it is already a project</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Import videos, audio and phone labels into a project</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Imports one utterance from its files (a video, an optional WAV or FLAC, and label files), or every utterance of FOLDER, matching files by base name: clip.mp4, clip.wav and clip.TextGrid make the utterance &apos;clip&apos;. Label formats: Praat TextGrid, TIMIT .phn/.wrd, HTK .lab/.mlf, Festival .segs, GRID .align. A .lab holding only words is taken as the transcript. Each utterance is committed on its own: an interrupted import keeps what it finished, and running it again imports the rest.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Name of the utterance (one utterance only)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Re-import utterances that are already in the project</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Fail for a video that has no label file</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sample rate of TIMIT .phn/.wrd offsets (default 16000)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Print a project&apos;s summary</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Prints what PROJECT holds: utterances, duration, frames and frame rates, words and phones. Opens the project read-only, so it works while the studio has it open.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Print JSON, with every utterance</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>List the utterances too</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>main</name>
+    <message>
+        <source>DV Studio: dynamic visemes from speech video, speech animation for any character.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The project (.dvproj) to open.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+</TS>
