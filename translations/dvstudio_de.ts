@@ -5,1029 +5,1029 @@
     <name>dv::AddBoundary</name>
     <message>
         <source>Add Boundary</source>
-        <translation type="unfinished"></translation>
+        <translation>Grenze hinzufügen</translation>
     </message>
 </context>
 <context>
     <name>dv::CorpusEditor</name>
     <message>
         <source>Corpus</source>
-        <translation type="unfinished"></translation>
+        <translation>Korpus</translation>
     </message>
     <message>
         <source>&amp;Import...</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Importieren …</translation>
     </message>
     <message>
         <source>Import videos, audio and label files into the project</source>
-        <translation type="unfinished"></translation>
+        <translation>Videos, Audio- und Etikettendateien in das Projekt importieren</translation>
     </message>
     <message>
         <source>&amp;Label Utterance</source>
-        <translation type="unfinished"></translation>
+        <translation>Äußerung &amp;etikettieren</translation>
     </message>
     <message>
         <source>Open the selected utterance in the labelling editor</source>
-        <translation type="unfinished"></translation>
+        <translation>Die ausgewählte Äußerung im Etikettier-Editor öffnen</translation>
     </message>
     <message>
         <source>No project is open. Use File &gt; New or File &gt; Open.</source>
-        <translation type="unfinished"></translation>
+        <translation>Kein Projekt geöffnet. Verwenden Sie Datei &gt; Neues Projekt oder Datei &gt; Projekt öffnen.</translation>
     </message>
     <message numerus="yes">
         <source>%n utterance(s), %1 s, %2 phones</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n Äußerung, %1 s, %2 Laute</numerusform>
+            <numerusform>%n Äußerungen, %1 s, %2 Laute</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>%n synthetic (made by the sample-corpus generator)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>davon %n synthetisch (vom Beispielkorpus-Generator erzeugt)</numerusform>
+            <numerusform>davon %n synthetisch (vom Beispielkorpus-Generator erzeugt)</numerusform>
         </translation>
     </message>
     <message>
         <source>The project is empty. Import videos and label files with Import (Ctrl+I).</source>
-        <translation type="unfinished"></translation>
+        <translation>Das Projekt ist leer. Importieren Sie Videos und Etikettendateien mit Importieren (Strg+I).</translation>
     </message>
 </context>
 <context>
     <name>dv::ElanPlugin</name>
     <message>
         <source>not well-formed XML: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>kein wohlgeformtes XML: %1</translation>
     </message>
     <message>
         <source>the file is empty</source>
-        <translation type="unfinished"></translation>
+        <translation>die Datei ist leer</translation>
     </message>
     <message>
         <source>not an ELAN document: the root element is &lt;%1&gt;, not &lt;ANNOTATION_DOCUMENT&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>kein ELAN-Dokument: Das Wurzelelement ist &lt;%1&gt;, nicht &lt;ANNOTATION_DOCUMENT&gt;</translation>
     </message>
     <message>
         <source>time units &quot;%1&quot; are not supported (only milliseconds)</source>
-        <translation type="unfinished"></translation>
+        <translation>Zeiteinheiten »%1« werden nicht unterstützt (nur Millisekunden)</translation>
     </message>
     <message>
         <source>a TIME_SLOT without TIME_SLOT_ID</source>
-        <translation type="unfinished"></translation>
+        <translation>ein TIME_SLOT ohne TIME_SLOT_ID</translation>
     </message>
     <message>
         <source>TIME_VALUE &quot;%1&quot; of time slot %2 is not a whole number of milliseconds</source>
-        <translation type="unfinished"></translation>
+        <translation>TIME_VALUE »%1« des Zeitslots %2 ist keine ganze Zahl von Millisekunden</translation>
     </message>
     <message>
         <source>a TIER without TIER_ID</source>
-        <translation type="unfinished"></translation>
+        <translation>ein TIER ohne TIER_ID</translation>
     </message>
     <message>
         <source>annotation %1 lacks TIME_SLOT_REF1 or TIME_SLOT_REF2</source>
-        <translation type="unfinished"></translation>
+        <translation>bei Annotation %1 fehlt TIME_SLOT_REF1 oder TIME_SLOT_REF2</translation>
     </message>
     <message>
         <source>reference annotation %1 lacks ANNOTATION_REF</source>
-        <translation type="unfinished"></translation>
+        <translation>bei Referenzannotation %1 fehlt ANNOTATION_REF</translation>
     </message>
     <message>
         <source>annotation references form a cycle at %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Annotationsverweise bilden bei %1 einen Zyklus</translation>
     </message>
     <message>
         <source>reference to annotation %1, which does not exist</source>
-        <translation type="unfinished"></translation>
+        <translation>Verweis auf Annotation %1, die nicht existiert</translation>
     </message>
     <message>
         <source>annotation %1 refers to time slot %2, which does not exist</source>
-        <translation type="unfinished"></translation>
+        <translation>Annotation %1 verweist auf Zeitslot %2, der nicht existiert</translation>
     </message>
     <message>
         <source>annotation %1 on tier &quot;%2&quot; ends (%3 ms) before or where it starts (%4 ms)</source>
-        <translation type="unfinished"></translation>
+        <translation>Annotation %1 auf Ebene »%2« endet (%3 ms) vor oder an ihrem Beginn (%4 ms)</translation>
     </message>
     <message>
         <source>annotations on tier &quot;%1&quot; overlap at %2 ms</source>
-        <translation type="unfinished"></translation>
+        <translation>Annotationen auf Ebene »%1« überlappen bei %2 ms</translation>
     </message>
     <message>
         <source>ELAN annotation document</source>
-        <translation type="unfinished"></translation>
+        <translation>ELAN-Annotationsdokument</translation>
     </message>
     <message>
         <source>%1: no such file</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: Datei nicht vorhanden</translation>
     </message>
     <message>
         <source>%1: cannot be opened: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: kann nicht geöffnet werden: %2</translation>
     </message>
     <message>
         <source>%1: cannot be written: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: kann nicht geschrieben werden: %2</translation>
     </message>
 </context>
 <context>
     <name>dv::ImportDialog</name>
     <message>
         <source>Replace utterances that are already in the project</source>
-        <translation type="unfinished"></translation>
+        <translation>Äußerungen ersetzen, die bereits im Projekt sind</translation>
     </message>
     <message>
         <source>Skip videos that have no label file</source>
-        <translation type="unfinished"></translation>
+        <translation>Videos ohne Etikettendatei überspringen</translation>
     </message>
     <message>
         <source>Import into %1</source>
-        <translation type="unfinished"></translation>
+        <translation>In %1 importieren</translation>
     </message>
     <message>
         <source>Choose &amp;Folder...</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Ordner wählen …</translation>
     </message>
     <message>
         <source>Choose F&amp;iles...</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Dateien wählen …</translation>
     </message>
     <message>
         <source>Choose a folder to import every utterance in it (clip.mp4, clip.wav and clip.TextGrid make the utterance &quot;clip&quot;), or the files of one utterance: a video, an optional WAV or FLAC file, and label files.</source>
-        <translation type="unfinished"></translation>
+        <translation>Wählen Sie einen Ordner, um jede Äußerung darin zu importieren (clip.mp4, clip.wav und clip.TextGrid ergeben die Äußerung »clip«), oder die Dateien einer Äußerung: ein Video, optional eine WAV- oder FLAC-Datei sowie Etikettendateien.</translation>
     </message>
     <message>
         <source>Utterance</source>
-        <translation type="unfinished"></translation>
+        <translation>Äußerung</translation>
     </message>
     <message>
         <source>Video</source>
-        <translation type="unfinished"></translation>
+        <translation>Video</translation>
     </message>
     <message>
         <source>Audio</source>
-        <translation type="unfinished"></translation>
+        <translation>Audio</translation>
     </message>
     <message>
         <source>Labels</source>
-        <translation type="unfinished"></translation>
+        <translation>Etiketten</translation>
     </message>
     <message>
         <source>&amp;Import</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Importieren</translation>
     </message>
     <message>
         <source>Import Folder</source>
-        <translation type="unfinished"></translation>
+        <translation>Ordner importieren</translation>
     </message>
     <message>
         <source>Videos, audio and labels (*.mp4 *.m4v *.mov *.avi *.mkv *.webm *.mpg *.mpeg *.wav *.flac *.TextGrid *.phn *.wrd *.lab *.mlf *.segs *.align *.txt);;</source>
-        <translation type="unfinished"></translation>
+        <translation>Videos, Audio und Etiketten (*.mp4 *.m4v *.mov *.avi *.mkv *.webm *.mpg *.mpeg *.wav *.flac *.TextGrid *.phn *.wrd *.lab *.mlf *.segs *.align *.txt);;</translation>
     </message>
     <message>
         <source>;;All files (*)</source>
-        <translation type="unfinished"></translation>
+        <translation>;;Alle Dateien (*)</translation>
     </message>
     <message>
         <source>Import Files of One Utterance</source>
-        <translation type="unfinished"></translation>
+        <translation>Dateien einer Äußerung importieren</translation>
     </message>
     <message numerus="yes">
         <source>%n tier(s) from a master label file</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n Ebene aus einer Master-Etikettendatei</numerusform>
+            <numerusform>%n Ebenen aus einer Master-Etikettendatei</numerusform>
         </translation>
     </message>
     <message>
         <source>transcript %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Transkript %1</translation>
     </message>
     <message>
         <source>(the video&apos;s own track)</source>
-        <translation type="unfinished"></translation>
+        <translation>(die Tonspur des Videos)</translation>
     </message>
     <message numerus="yes">
         <source>%n utterance(s) to import.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n Äußerung zu importieren.</numerusform>
+            <numerusform>%n Äußerungen zu importieren.</numerusform>
         </translation>
     </message>
     <message>
         <source>Importing...</source>
-        <translation type="unfinished"></translation>
+        <translation>Wird importiert …</translation>
     </message>
     <message>
         <source>Cancel</source>
-        <translation type="unfinished"></translation>
+        <translation>Abbrechen</translation>
     </message>
     <message>
         <source>Importing %1...</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 wird importiert …</translation>
     </message>
     <message numerus="yes">
         <source>Imported %n utterance(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n Äußerung importiert</numerusform>
+            <numerusform>%n Äußerungen importiert</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>, replaced %n</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>, %n ersetzt</numerusform>
+            <numerusform>, %n ersetzt</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>, skipped %n already in the project</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>, %n bereits im Projekt vorhandene übersprungen</numerusform>
+            <numerusform>, %n bereits im Projekt vorhandene übersprungen</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>, %n failed</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>, %n fehlgeschlagen</numerusform>
+            <numerusform>, %n fehlgeschlagen</numerusform>
         </translation>
     </message>
     <message>
         <source> (cancelled)</source>
-        <translation type="unfinished"></translation>
+        <translation> (abgebrochen)</translation>
     </message>
     <message>
         <source>Import</source>
-        <translation type="unfinished"></translation>
+        <translation>Import</translation>
     </message>
 </context>
 <context>
     <name>dv::LabelIO</name>
     <message>
         <source>Praat TextGrid</source>
-        <translation type="unfinished"></translation>
+        <translation>Praat-TextGrid</translation>
     </message>
     <message>
         <source>TIMIT phone labels</source>
-        <translation type="unfinished"></translation>
+        <translation>TIMIT-Lautetiketten</translation>
     </message>
     <message>
         <source>TIMIT word labels</source>
-        <translation type="unfinished"></translation>
+        <translation>TIMIT-Wortetiketten</translation>
     </message>
     <message>
         <source>HTK label file</source>
-        <translation type="unfinished"></translation>
+        <translation>HTK-Etikettendatei</translation>
     </message>
     <message>
         <source>HTK master label file</source>
-        <translation type="unfinished"></translation>
+        <translation>HTK-Master-Etikettendatei</translation>
     </message>
     <message>
         <source>Festival segment file</source>
-        <translation type="unfinished"></translation>
+        <translation>Festival-Segmentdatei</translation>
     </message>
     <message>
         <source>GRID corpus word alignment</source>
-        <translation type="unfinished"></translation>
+        <translation>GRID-Korpus-Wortalignierung</translation>
     </message>
     <message>
         <source>All label files (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>Alle Etikettendateien (%1)</translation>
     </message>
     <message>
         <source>%1: unknown label format (by its extension)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: unbekanntes Etikettenformat (nach der Dateiendung)</translation>
     </message>
     <message>
         <source>no label format &quot;%1&quot; (is its plugin installed?)</source>
-        <translation type="unfinished"></translation>
+        <translation>kein Etikettenformat »%1« (ist sein Plugin installiert?)</translation>
     </message>
     <message>
         <source>the %1 plugin cannot read files</source>
-        <translation type="unfinished"></translation>
+        <translation>das Plugin %1 kann keine Dateien lesen</translation>
     </message>
     <message>
         <source>the %1 plugin cannot write files</source>
-        <translation type="unfinished"></translation>
+        <translation>das Plugin %1 kann keine Dateien schreiben</translation>
     </message>
 </context>
 <context>
     <name>dv::LabellingEditor</name>
     <message>
         <source>Labelling</source>
-        <translation type="unfinished"></translation>
+        <translation>Etikettierung</translation>
     </message>
     <message>
         <source>The utterance being labelled</source>
-        <translation type="unfinished"></translation>
+        <translation>Die zu etikettierende Äußerung</translation>
     </message>
     <message>
         <source>Previous Frame</source>
-        <translation type="unfinished"></translation>
+        <translation>Vorheriges Bild</translation>
     </message>
     <message>
         <source>Play / Pause</source>
-        <translation type="unfinished"></translation>
+        <translation>Wiedergabe / Pause</translation>
     </message>
     <message>
         <source>Next Frame</source>
-        <translation type="unfinished"></translation>
+        <translation>Nächstes Bild</translation>
     </message>
     <message>
         <source>Play Selection</source>
-        <translation type="unfinished"></translation>
+        <translation>Auswahl abspielen</translation>
     </message>
     <message>
         <source>Play the selection (Tab)</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Auswahl abspielen (Tab)</translation>
     </message>
     <message>
         <source>Zoom In</source>
-        <translation type="unfinished"></translation>
+        <translation>Vergrößern</translation>
     </message>
     <message>
         <source>Zoom Out</source>
-        <translation type="unfinished"></translation>
+        <translation>Verkleinern</translation>
     </message>
     <message>
         <source>Show All</source>
-        <translation type="unfinished"></translation>
+        <translation>Alles anzeigen</translation>
     </message>
     <message>
         <source>Zoom to Selection</source>
-        <translation type="unfinished"></translation>
+        <translation>Auf Auswahl zoomen</translation>
     </message>
     <message>
         <source>Snap to Frames</source>
-        <translation type="unfinished"></translation>
+        <translation>An Bildern einrasten</translation>
     </message>
     <message>
         <source>Put new and moved boundaries on video frame starts</source>
-        <translation type="unfinished"></translation>
+        <translation>Neue und verschobene Grenzen auf den Beginn von Videobildern setzen</translation>
     </message>
     <message>
         <source>Export Labels...</source>
-        <translation type="unfinished"></translation>
+        <translation>Etiketten exportieren …</translation>
     </message>
     <message>
         <source>No project is open.</source>
-        <translation type="unfinished"></translation>
+        <translation>Kein Projekt geöffnet.</translation>
     </message>
     <message>
         <source>The project has no utterances yet. Import some in the corpus editor.</source>
-        <translation type="unfinished"></translation>
+        <translation>Das Projekt hat noch keine Äußerungen. Importieren Sie welche im Korpus-Editor.</translation>
     </message>
     <message>
         <source>This utterance has no video.</source>
-        <translation type="unfinished"></translation>
+        <translation>Diese Äußerung hat kein Video.</translation>
     </message>
     <message>
         <source>Loading video...</source>
-        <translation type="unfinished"></translation>
+        <translation>Video wird geladen …</translation>
     </message>
     <message>
         <source>The video %1 cannot be shown.</source>
-        <translation type="unfinished"></translation>
+        <translation>Das Video %1 kann nicht angezeigt werden.</translation>
     </message>
     <message>
         <source>Export Labels of %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Etiketten von %1 exportieren</translation>
     </message>
     <message>
         <source>Export Labels</source>
-        <translation type="unfinished"></translation>
+        <translation>Etiketten exportieren</translation>
     </message>
     <message>
         <source>Wrote %1</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 geschrieben</translation>
     </message>
 </context>
 <context>
     <name>dv::MainWindow</name>
     <message>
         <source>History</source>
-        <translation type="unfinished"></translation>
+        <translation>Verlauf</translation>
     </message>
     <message>
         <source>&lt;nothing done&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;keine Änderungen&gt;</translation>
     </message>
     <message>
         <source>Ready</source>
-        <translation type="unfinished"></translation>
+        <translation>Bereit</translation>
     </message>
     <message>
         <source>Some plugins were not loaded: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Einige Plugins wurden nicht geladen: %1</translation>
     </message>
     <message>
         <source>&amp;File</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Datei</translation>
     </message>
     <message>
         <source>&amp;New Project...</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Neues Projekt …</translation>
     </message>
     <message>
         <source>&amp;Open Project...</source>
-        <translation type="unfinished"></translation>
+        <translation>Projekt ö&amp;ffnen …</translation>
     </message>
     <message>
         <source>Open &amp;Recent</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Zuletzt geöffnet</translation>
     </message>
     <message>
         <source>&amp;Import...</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Importieren …</translation>
     </message>
     <message>
         <source>&amp;Close Project</source>
-        <translation type="unfinished"></translation>
+        <translation>Projekt &amp;schließen</translation>
     </message>
     <message>
         <source>&amp;Quit</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Beenden</translation>
     </message>
     <message>
         <source>&amp;Edit</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Bearbeiten</translation>
     </message>
     <message>
         <source>&amp;Undo</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Rückgängig</translation>
     </message>
     <message>
         <source>&amp;Redo</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Wiederholen</translation>
     </message>
     <message>
         <source>&amp;View</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Ansicht</translation>
     </message>
     <message>
         <source>Editors</source>
-        <translation type="unfinished"></translation>
+        <translation>Editoren</translation>
     </message>
     <message>
         <source>%1 editor (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>Editor: %1 (%2)</translation>
     </message>
     <message>
         <source>&amp;Help</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Hilfe</translation>
     </message>
     <message>
         <source>&amp;About DV Studio</source>
-        <translation type="unfinished"></translation>
+        <translation>Ü&amp;ber DV Studio</translation>
     </message>
     <message>
         <source>About &amp;Qt</source>
-        <translation type="unfinished"></translation>
+        <translation>Über &amp;Qt</translation>
     </message>
     <message>
         <source>Project</source>
-        <translation type="unfinished"></translation>
+        <translation>Projekt</translation>
     </message>
     <message>
         <source>Open Project</source>
-        <translation type="unfinished"></translation>
+        <translation>Projekt öffnen</translation>
     </message>
     <message>
         <source>Opened %1</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 geöffnet</translation>
     </message>
     <message>
         <source>New Project</source>
-        <translation type="unfinished"></translation>
+        <translation>Neues Projekt</translation>
     </message>
     <message>
         <source>DV Studio projects (*.dvproj);;All files (*)</source>
-        <translation type="unfinished"></translation>
+        <translation>Projekte von DV Studio (*.dvproj);;Alle Dateien (*)</translation>
     </message>
     <message>
         <source>DV Studio projects (*.dvproj)</source>
-        <translation type="unfinished"></translation>
+        <translation>Projekte von DV Studio (*.dvproj)</translation>
     </message>
     <message>
         <source>DV Studio</source>
-        <translation type="unfinished"></translation>
+        <translation>DV Studio</translation>
     </message>
     <message>
         <source>%1 — DV Studio</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 — DV Studio</translation>
     </message>
     <message>
         <source>About DV Studio</source>
-        <translation type="unfinished"></translation>
+        <translation>Über DV Studio</translation>
     </message>
     <message>
         <source>&lt;h3&gt;DV Studio %1&lt;/h3&gt;&lt;p&gt;Dynamic visemes from speech video, and speech animation from dynamic visemes, after Taylor, Mahler, Theobald and Matthews, &lt;i&gt;Dynamic Units of Visual Speech&lt;/i&gt; (SCA 2012).&lt;/p&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;h3&gt;DV Studio %1&lt;/h3&gt;&lt;p&gt;Dynamische Viseme aus Sprachvideos und Sprachanimation aus dynamischen Visemen, nach Taylor, Mahler, Theobald und Matthews, &lt;i&gt;Dynamic Units of Visual Speech&lt;/i&gt; (SCA 2012).&lt;/p&gt;</translation>
     </message>
 </context>
 <context>
     <name>dv::MoveBoundary</name>
     <message>
         <source>Move Boundary</source>
-        <translation type="unfinished"></translation>
+        <translation>Grenze verschieben</translation>
     </message>
 </context>
 <context>
     <name>dv::Playback</name>
     <message>
         <source>No audio output device: playing without sound</source>
-        <translation type="unfinished"></translation>
+        <translation>Kein Audio-Ausgabegerät: Wiedergabe ohne Ton</translation>
     </message>
     <message>
         <source>The audio device refused to play (%1): playing without sound</source>
-        <translation type="unfinished"></translation>
+        <translation>Das Audiogerät verweigert die Wiedergabe (%1): Wiedergabe ohne Ton</translation>
     </message>
 </context>
 <context>
     <name>dv::PluginManager</name>
     <message>
         <source>not a Qt plugin, or built with another Qt version (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>kein Qt-Plugin oder mit einer anderen Qt-Version erstellt (%1)</translation>
     </message>
     <message>
         <source>implements the interface &quot;%1&quot;, which this DV Studio does not know</source>
-        <translation type="unfinished"></translation>
+        <translation>implementiert die Schnittstelle »%1«, die dieses DV Studio nicht kennt</translation>
     </message>
     <message>
         <source>was built for version %1 of the label-format plugin interface; this DV Studio provides version %2. Rebuild the plugin against this version of DV Studio.</source>
-        <translation type="unfinished"></translation>
+        <translation>wurde für Version %1 der Plugin-Schnittstelle für Etikettenformate erstellt; dieses DV Studio bietet Version %2. Erstellen Sie das Plugin für diese Version von DV Studio neu.</translation>
     </message>
     <message>
         <source>(none)</source>
-        <translation type="unfinished"></translation>
+        <translation>(keine)</translation>
     </message>
     <message>
         <source>cannot be loaded: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>kann nicht geladen werden: %1</translation>
     </message>
     <message>
         <source>declares the label-format interface but does not implement it</source>
-        <translation type="unfinished"></translation>
+        <translation>deklariert die Schnittstelle für Etikettenformate, implementiert sie aber nicht</translation>
     </message>
     <message>
         <source>provides the format &quot;%1&quot;, which an earlier plugin already provides</source>
-        <translation type="unfinished"></translation>
+        <translation>stellt das Format »%1« bereit, das bereits ein früheres Plugin bereitstellt</translation>
     </message>
 </context>
 <context>
     <name>dv::RecentFiles</name>
     <message>
         <source>No recent projects</source>
-        <translation type="unfinished"></translation>
+        <translation>Keine zuletzt geöffneten Projekte</translation>
     </message>
     <message>
         <source>&amp;Clear List</source>
-        <translation type="unfinished"></translation>
+        <translation>Liste &amp;leeren</translation>
     </message>
 </context>
 <context>
     <name>dv::RemoveBoundary</name>
     <message>
         <source>Remove Boundary</source>
-        <translation type="unfinished"></translation>
+        <translation>Grenze entfernen</translation>
     </message>
 </context>
 <context>
     <name>dv::RenameInterval</name>
     <message>
         <source>Rename Interval</source>
-        <translation type="unfinished"></translation>
+        <translation>Intervall umbenennen</translation>
     </message>
 </context>
 <context>
     <name>dv::TimelineView</name>
     <message>
         <source>No utterance selected</source>
-        <translation type="unfinished"></translation>
+        <translation>Keine Äußerung ausgewählt</translation>
     </message>
     <message>
         <source>This utterance has no tiers: import a label file for it.</source>
-        <translation type="unfinished"></translation>
+        <translation>Diese Äußerung hat keine Ebenen: Importieren Sie eine Etikettendatei dafür.</translation>
     </message>
     <message>
         <source>seconds</source>
-        <translation type="unfinished"></translation>
+        <translation>Sekunden</translation>
     </message>
     <message>
         <source>waveform</source>
-        <translation type="unfinished"></translation>
+        <translation>Wellenform</translation>
     </message>
     <message>
         <source>Select a tier first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Wählen Sie zuerst eine Ebene aus.</translation>
     </message>
     <message>
         <source>Tier &quot;%1&quot; is a point tier; boundaries belong to interval tiers.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ebene »%1« ist eine Punktebene; Grenzen gehören zu Intervallebenen.</translation>
     </message>
     <message>
         <source>There is already a boundary at %1 s on tier &quot;%2&quot;.</source>
-        <translation type="unfinished"></translation>
+        <translation>Auf Ebene »%2« gibt es bei %1 s bereits eine Grenze.</translation>
     </message>
     <message>
         <source>Select a boundary first: click it, or use Shift+Left/Right.</source>
-        <translation type="unfinished"></translation>
+        <translation>Wählen Sie zuerst eine Grenze aus: Klicken Sie sie an oder verwenden Sie Umschalt+Links/Rechts.</translation>
     </message>
     <message>
         <source>Select an interval first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Wählen Sie zuerst ein Intervall aus.</translation>
     </message>
     <message>
         <source>The boundary cannot move past its neighbours.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Grenze kann nicht über ihre Nachbargrenzen hinaus verschoben werden.</translation>
     </message>
 </context>
 <context>
     <name>dv::UtteranceTableModel</name>
     <message>
         <source>Video: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Video: %1</translation>
     </message>
     <message>
         <source>Audio: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Audio: %1</translation>
     </message>
     <message>
         <source>Synthetic: made by the sample-corpus generator</source>
-        <translation type="unfinished"></translation>
+        <translation>Synthetisch: vom Beispielkorpus-Generator erzeugt</translation>
     </message>
     <message>
         <source>%1 s</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 s</translation>
     </message>
     <message>
         <source>no video</source>
-        <translation type="unfinished"></translation>
+        <translation>kein Video</translation>
     </message>
     <message>
         <source>no labels</source>
-        <translation type="unfinished"></translation>
+        <translation>keine Etiketten</translation>
     </message>
     <message>
         <source>no phones tier</source>
-        <translation type="unfinished"></translation>
+        <translation>keine Lautebene</translation>
     </message>
     <message>
         <source>labelled (synthetic)</source>
-        <translation type="unfinished"></translation>
+        <translation>etikettiert (synthetisch)</translation>
     </message>
     <message>
         <source>labelled</source>
-        <translation type="unfinished"></translation>
+        <translation>etikettiert</translation>
     </message>
     <message>
         <source>Utterance</source>
-        <translation type="unfinished"></translation>
+        <translation>Äußerung</translation>
     </message>
     <message>
         <source>Duration</source>
-        <translation type="unfinished"></translation>
+        <translation>Dauer</translation>
     </message>
     <message>
         <source>Frames</source>
-        <translation type="unfinished"></translation>
+        <translation>Bilder</translation>
     </message>
     <message>
         <source>Frame rate</source>
-        <translation type="unfinished"></translation>
+        <translation>Bildrate</translation>
     </message>
     <message>
         <source>Words</source>
-        <translation type="unfinished"></translation>
+        <translation>Wörter</translation>
     </message>
     <message>
         <source>Phones</source>
-        <translation type="unfinished"></translation>
+        <translation>Laute</translation>
     </message>
     <message>
         <source>Annotation</source>
-        <translation type="unfinished"></translation>
+        <translation>Annotation</translation>
     </message>
 </context>
 <context>
     <name>dv::VideoView</name>
     <message>
         <source>No video</source>
-        <translation type="unfinished"></translation>
+        <translation>Kein Video</translation>
     </message>
     <message>
         <source>frame %1  ·  %2 s</source>
-        <translation type="unfinished"></translation>
+        <translation>Bild %1  ·  %2 s</translation>
     </message>
 </context>
 <context>
     <name>dvtool</name>
     <message>
         <source>Try &apos;dvtool %1 --help&apos; for more information.</source>
-        <translation type="unfinished"></translation>
+        <translation>Mehr Informationen mit »dvtool %1 --help«.</translation>
     </message>
     <message>
         <source>--%1 needs a number, not &apos;%2&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>--%1 erwartet eine Zahl, nicht »%2«</translation>
     </message>
     <message>
         <source>Show this help and exit</source>
-        <translation type="unfinished"></translation>
+        <translation>Diese Hilfe anzeigen und beenden</translation>
     </message>
     <message>
         <source>Usage: dvtool COMMAND [OPTIONS] [ARGUMENTS]</source>
-        <translation type="unfinished"></translation>
+        <translation>Aufruf: dvtool COMMAND [OPTIONS] [ARGUMENTS]</translation>
     </message>
     <message>
         <source>The command line of DV Studio: create and inspect projects, import videos and phone labels, and export labels, the same steps the studio runs.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Befehlszeile von DV Studio: Projekte anlegen und untersuchen, Videos und Lautetiketten importieren und Etiketten exportieren – dieselben Schritte, die das Studio ausführt.</translation>
     </message>
     <message>
         <source>Commands:</source>
-        <translation type="unfinished"></translation>
+        <translation>Befehle:</translation>
     </message>
     <message>
         <source>Options:</source>
-        <translation type="unfinished"></translation>
+        <translation>Optionen:</translation>
     </message>
     <message>
         <source>Show the version and exit</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Version anzeigen und beenden</translation>
     </message>
     <message>
         <source>Run &apos;dvtool COMMAND --help&apos; for the options of a command.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Optionen eines Befehls zeigt »dvtool COMMAND --help«.</translation>
     </message>
     <message>
         <source>Usage: dvtool %1 [OPTIONS] %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Aufruf: dvtool %1 [OPTIONS] %2</translation>
     </message>
     <message>
         <source>dvtool: no command &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>dvtool: unbekannter Befehl »%1«</translation>
     </message>
     <message>
         <source>dvtool: unknown option &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>dvtool: unbekannte Option »%1«</translation>
     </message>
     <message>
         <source>Try &apos;dvtool --help&apos; for the list of commands.</source>
-        <translation type="unfinished"></translation>
+        <translation>Liste der Befehle mit »dvtool --help«.</translation>
     </message>
     <message>
         <source>unknown option &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>unbekannte Option »%1«</translation>
     </message>
     <message>
         <source>--%1 takes no value</source>
-        <translation type="unfinished"></translation>
+        <translation>--%1 nimmt keinen Wert an</translation>
     </message>
     <message>
         <source>--%1 needs a value (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>--%1 erwartet einen Wert (%2)</translation>
     </message>
     <message>
         <source>an argument</source>
-        <translation type="unfinished"></translation>
+        <translation>ein Argument</translation>
     </message>
     <message>
         <source>missing %1</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 fehlt</translation>
     </message>
     <message>
         <source>unexpected argument &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>unerwartetes Argument »%1«</translation>
     </message>
     <message>
         <source>--out FILE is required</source>
-        <translation type="unfinished"></translation>
+        <translation>--out FILE ist erforderlich</translation>
     </message>
     <message>
         <source>cannot tell the format from &apos;%1&apos;; give --format</source>
-        <translation type="unfinished"></translation>
+        <translation>Format von »%1« nicht erkennbar; --format angeben</translation>
     </message>
     <message>
         <source>unknown format &apos;%1&apos; (known: %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>unbekanntes Format »%1« (bekannt: %2)</translation>
     </message>
     <message>
         <source>%1 has no utterance &apos;%2&apos; (it has: %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 hat keine Äußerung »%2« (vorhanden: %3)</translation>
     </message>
     <message>
         <source>utterance &apos;%1&apos; has no tiers to export</source>
-        <translation type="unfinished"></translation>
+        <translation>Äußerung »%1« hat keine Ebenen zum Exportieren</translation>
     </message>
     <message>
         <source>Wrote %1</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 geschrieben</translation>
     </message>
     <message>
         <source>read, write</source>
-        <translation type="unfinished"></translation>
+        <translation>lesen, schreiben</translation>
     </message>
     <message>
         <source>read</source>
-        <translation type="unfinished"></translation>
+        <translation>lesen</translation>
     </message>
     <message>
         <source>write</source>
-        <translation type="unfinished"></translation>
+        <translation>schreiben</translation>
     </message>
     <message>
         <source> (plugin)</source>
-        <translation type="unfinished"></translation>
+        <translation> (Plugin)</translation>
     </message>
     <message>
         <source>Plugin folders:</source>
-        <translation type="unfinished"></translation>
+        <translation>Plugin-Ordner:</translation>
     </message>
     <message>
         <source>No plugins found.</source>
-        <translation type="unfinished"></translation>
+        <translation>Keine Plugins gefunden.</translation>
     </message>
     <message>
         <source>loaded   %1 %2 (%3)</source>
-        <translation type="unfinished"></translation>
+        <translation>geladen   %1 %2 (%3)</translation>
     </message>
     <message>
         <source>refused  %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>abgelehnt %1: %2</translation>
     </message>
     <message>
         <source>Export the labels of an utterance</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Etiketten einer Äußerung exportieren</translation>
     </message>
     <message>
         <source>Writes the tiers of UTTERANCE to FILE. TextGrid and ELAN files take every tier; the other formats hold one tier, the phones tier unless --tier says otherwise (the words tier for .wrd and .align). The file is replaced only once it has been written completely.</source>
-        <translation type="unfinished"></translation>
+        <translation>Schreibt die Ebenen von UTTERANCE nach FILE. TextGrid- und ELAN-Dateien nehmen alle Ebenen auf; die anderen Formate fassen eine Ebene, die Lautebene, sofern --tier nichts anderes angibt (die Wortebene bei .wrd und .align). Die Datei wird erst ersetzt, wenn sie vollständig geschrieben ist.</translation>
     </message>
     <message>
         <source>textgrid, phn, wrd, lab, mlf, segs, align, or a plugin&apos;s (default: by FILE&apos;s extension)</source>
-        <translation type="unfinished"></translation>
+        <translation>textgrid, phn, wrd, lab, mlf, segs, align oder das eines Plugins (Standard: nach der Endung von FILE)</translation>
     </message>
     <message>
         <source>The file to write (required)</source>
-        <translation type="unfinished"></translation>
+        <translation>Die zu schreibende Datei (erforderlich)</translation>
     </message>
     <message>
         <source>The tier to write, for one-tier formats</source>
-        <translation type="unfinished"></translation>
+        <translation>Die zu schreibende Ebene bei Formaten mit einer Ebene</translation>
     </message>
     <message>
         <source>List the label formats this installation reads and writes</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Etikettenformate auflisten, die diese Installation liest und schreibt</translation>
     </message>
     <message>
         <source>Lists the label formats built in and those added by plugins.</source>
-        <translation type="unfinished"></translation>
+        <translation>Listet die eingebauten und die von Plugins hinzugefügten Etikettenformate auf.</translation>
     </message>
     <message>
         <source>List the plugins found, and why any were refused</source>
-        <translation type="unfinished"></translation>
+        <translation>Die gefundenen Plugins auflisten und warum welche abgelehnt wurden</translation>
     </message>
     <message>
         <source>Lists the plugin folders searched (DV_PLUGIN_PATH first, then the installation&apos;s) and each plugin found. Exits with status 1 when a plugin was refused.</source>
-        <translation type="unfinished"></translation>
+        <translation>Listet die durchsuchten Plugin-Ordner (zuerst DV_PLUGIN_PATH, dann die der Installation) und jedes gefundene Plugin auf. Endet mit Status 1, wenn ein Plugin abgelehnt wurde.</translation>
     </message>
     <message>
         <source>Created %1</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 angelegt</translation>
     </message>
     <message>
         <source>%1: no videos or label files to import</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: keine Videos oder Etikettendateien zum Importieren</translation>
     </message>
     <message>
         <source>give either one folder or the files of one utterance, not both</source>
-        <translation type="unfinished"></translation>
+        <translation>entweder einen Ordner oder die Dateien einer Äußerung angeben, nicht beides</translation>
     </message>
     <message>
         <source>--name applies to the import of one utterance, not a folder</source>
-        <translation type="unfinished"></translation>
+        <translation>--name gilt für den Import einer Äußerung, nicht eines Ordners</translation>
     </message>
     <message>
         <source>warning: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Warnung: %1</translation>
     </message>
     <message numerus="yes">
         <source>%1: imported %n utterance(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%1: %n Äußerung importiert</numerusform>
+            <numerusform>%1: %n Äußerungen importiert</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>, replaced %n</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>, %n ersetzt</numerusform>
+            <numerusform>, %n ersetzt</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>, skipped %n already present (use --replace to re-import)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>, %n bereits vorhandene übersprungen (mit --replace erneut importieren)</numerusform>
+            <numerusform>, %n bereits vorhandene übersprungen (mit --replace erneut importieren)</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>, %n failed</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>, %n fehlgeschlagen</numerusform>
+            <numerusform>, %n fehlgeschlagen</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>interrupted; the %n utterance(s) imported before are kept</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>unterbrochen; die %n zuvor importierte Äußerung bleibt erhalten</numerusform>
+            <numerusform>unterbrochen; die %n zuvor importierten Äußerungen bleiben erhalten</numerusform>
         </translation>
     </message>
     <message>
         <source>name</source>
-        <translation type="unfinished"></translation>
+        <translation>Name</translation>
     </message>
     <message>
         <source>duration</source>
-        <translation type="unfinished"></translation>
+        <translation>Dauer</translation>
     </message>
     <message>
         <source>frames</source>
-        <translation type="unfinished"></translation>
+        <translation>Bilder</translation>
     </message>
     <message>
         <source>fps</source>
-        <translation type="unfinished"></translation>
+        <translation>fps</translation>
     </message>
     <message>
         <source>phones</source>
-        <translation type="unfinished"></translation>
+        <translation>Laute</translation>
     </message>
     <message>
         <source>Create an empty project</source>
-        <translation type="unfinished"></translation>
+        <translation>Ein leeres Projekt anlegen</translation>
     </message>
     <message>
         <source>Creates the project file PROJECT (conventionally ending in .dvproj). A project is one SQLite file that refers to media by paths relative to itself and holds labels, landmarks, models and results.</source>
-        <translation type="unfinished"></translation>
+        <translation>Legt die Projektdatei PROJECT an (üblicherweise mit der Endung .dvproj). Ein Projekt ist eine einzige SQLite-Datei, die über Pfade relativ zu sich selbst auf Medien verweist und Etiketten, Landmarken, Modelle und Ergebnisse enthält.</translation>
     </message>
     <message>
         <source>Replace PROJECT if it is already a project</source>
-        <translation type="unfinished"></translation>
+        <translation>PROJECT ersetzen, wenn es bereits ein Projekt ist</translation>
     </message>
     <message>
         <source>Import videos, audio and phone labels into a project</source>
-        <translation type="unfinished"></translation>
+        <translation>Videos, Audio und Lautetiketten in ein Projekt importieren</translation>
     </message>
     <message>
         <source>Imports one utterance from its files (a video, an optional WAV or FLAC, and label files), or every utterance of FOLDER, matching files by base name: clip.mp4, clip.wav and clip.TextGrid make the utterance &apos;clip&apos;. Label formats: Praat TextGrid, TIMIT .phn/.wrd, HTK .lab/.mlf, Festival .segs, GRID .align. A .lab holding only words is taken as the transcript. Each utterance is committed on its own: an interrupted import keeps what it finished, and running it again imports the rest.</source>
-        <translation type="unfinished"></translation>
+        <translation>Importiert eine Äußerung aus ihren Dateien (ein Video, optional eine WAV- oder FLAC-Datei sowie Etikettendateien) oder jede Äußerung in FOLDER, wobei Dateien nach ihrem Basisnamen zugeordnet werden: clip.mp4, clip.wav und clip.TextGrid ergeben die Äußerung »clip«. Etikettenformate: Praat TextGrid, TIMIT .phn/.wrd, HTK .lab/.mlf, Festival .segs, GRID .align. Eine .lab-Datei, die nur Wörter enthält, wird als Transkript übernommen. Jede Äußerung wird einzeln festgeschrieben: Ein unterbrochener Import behält, was er abgeschlossen hat, und ein erneuter Aufruf importiert den Rest.</translation>
     </message>
     <message>
         <source>Name of the utterance (one utterance only)</source>
-        <translation type="unfinished"></translation>
+        <translation>Name der Äußerung (nur bei einer einzelnen Äußerung)</translation>
     </message>
     <message>
         <source>Re-import utterances that are already in the project</source>
-        <translation type="unfinished"></translation>
+        <translation>Äußerungen erneut importieren, die bereits im Projekt sind</translation>
     </message>
     <message>
         <source>Fail for a video that has no label file</source>
-        <translation type="unfinished"></translation>
+        <translation>Mit Fehler abbrechen, wenn ein Video keine Etikettendatei hat</translation>
     </message>
     <message>
         <source>Sample rate of TIMIT .phn/.wrd offsets (default 16000)</source>
-        <translation type="unfinished"></translation>
+        <translation>Abtastrate der Offsets in TIMIT .phn/.wrd (Standard: 16000)</translation>
     </message>
     <message>
         <source>Print a project&apos;s summary</source>
-        <translation type="unfinished"></translation>
+        <translation>Eine Übersicht über ein Projekt ausgeben</translation>
     </message>
     <message>
         <source>Prints what PROJECT holds: utterances, duration, frames and frame rates, words and phones. Opens the project read-only, so it works while the studio has it open.</source>
-        <translation type="unfinished"></translation>
+        <translation>Gibt aus, was PROJECT enthält: Äußerungen, Dauer, Bilder und Bildraten, Wörter und Laute. Öffnet das Projekt nur lesend und funktioniert daher auch, während das Studio es geöffnet hat.</translation>
     </message>
     <message>
         <source>Print JSON, with every utterance</source>
-        <translation type="unfinished"></translation>
+        <translation>JSON ausgeben, mit allen Äußerungen</translation>
     </message>
     <message>
         <source>List the utterances too</source>
-        <translation type="unfinished"></translation>
+        <translation>Auch die Äußerungen auflisten</translation>
     </message>
 </context>
 <context>
     <name>main</name>
     <message>
         <source>DV Studio: dynamic visemes from speech video, speech animation for any character.</source>
-        <translation type="unfinished"></translation>
+        <translation>DV Studio: dynamische Viseme aus Sprachvideos, Sprachanimation für jede Figur.</translation>
     </message>
     <message>
         <source>The project (.dvproj) to open.</source>
-        <translation type="unfinished"></translation>
+        <translation>Das zu öffnende Projekt (.dvproj).</translation>
     </message>
 </context>
 </TS>

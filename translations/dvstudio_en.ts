@@ -36,16 +36,16 @@
     </message>
     <message numerus="yes">
         <source>%n utterance(s), %1 s, %2 phones</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n utterance, %1 s, %2 phones</numerusform>
+            <numerusform>%n utterances, %1 s, %2 phones</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>%n synthetic (made by the sample-corpus generator)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n synthetic (made by the sample-corpus generator)</numerusform>
+            <numerusform>%n synthetic (made by the sample-corpus generator)</numerusform>
         </translation>
     </message>
     <message>
@@ -192,9 +192,9 @@
     </message>
     <message numerus="yes">
         <source>%n tier(s) from a master label file</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n tier from a master label file</numerusform>
+            <numerusform>%n tiers from a master label file</numerusform>
         </translation>
     </message>
     <message>
@@ -207,9 +207,9 @@
     </message>
     <message numerus="yes">
         <source>%n utterance(s) to import.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n utterance to import.</numerusform>
+            <numerusform>%n utterances to import.</numerusform>
         </translation>
     </message>
     <message>
@@ -226,30 +226,30 @@
     </message>
     <message numerus="yes">
         <source>Imported %n utterance(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Imported %n utterance</numerusform>
+            <numerusform>Imported %n utterances</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>, replaced %n</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>, replaced %n</numerusform>
+            <numerusform>, replaced %n</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>, skipped %n already in the project</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>, skipped %n already in the project</numerusform>
+            <numerusform>, skipped %n already in the project</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>, %n failed</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>, %n failed</numerusform>
+            <numerusform>, %n failed</numerusform>
         </translation>
     </message>
     <message>
@@ -913,37 +913,37 @@
     </message>
     <message numerus="yes">
         <source>%1: imported %n utterance(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%1: imported %n utterance</numerusform>
+            <numerusform>%1: imported %n utterances</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>, replaced %n</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>, replaced %n</numerusform>
+            <numerusform>, replaced %n</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>, skipped %n already present (use --replace to re-import)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>, skipped %n already present (use --replace to re-import)</numerusform>
+            <numerusform>, skipped %n already present (use --replace to re-import)</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>, %n failed</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>, %n failed</numerusform>
+            <numerusform>, %n failed</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>interrupted; the %n utterance(s) imported before are kept</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>interrupted; the %n utterance imported before is kept</numerusform>
+            <numerusform>interrupted; the %n utterances imported before are kept</numerusform>
         </translation>
     </message>
     <message>

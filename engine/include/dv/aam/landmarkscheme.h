@@ -1,0 +1,57 @@
+#pragma once
+// Landmark schemes: named points, the contours they form, and (for the AAM) the
+// triangulation and appearance segments. A scheme is data, not code: the default is the
+// paper's 34-point lips-and-jaw scheme (§4.1, figure 3), which the sample corpus also
+// uses, and which maps onto the iBUG-68 markup.
+//
+// Point order of the default scheme:
+//   0..13   jaw line, from the subject's right (image left) round the chin; iBUG 2..15
+//   14..25  outer lip contour, clockwise from the image-left corner; iBUG 48..59
+//   26..33  inner lip contour, clockwise from the image-left corner; iBUG 60..67
+// iBUG indices here are 0-based, as in the .pts files of the 300-W markup.
+
+#include <string>
+#include <vector>
+
+namespace dv {
+
+struct LandmarkContour
+{
+    std::string name;        // "jaw", "outer lip", "inner lip"
+    std::vector<int> points; // indices into the scheme's points, in order
+    bool closed = false;
+};
+
+class LandmarkScheme
+{
+public:
+    // The paper's 34-point lips-and-jaw scheme.
+    static const LandmarkScheme &lipsAndJaw34();
+
+    const std::string &name() const { return mName; }
+    int pointCount() const { return int(mPointNames.size()); }
+    const std::string &pointName(int i) const { return mPointNames.at(std::size_t(i)); }
+    const std::vector<LandmarkContour> &contours() const { return mContours; }
+    const LandmarkContour *contour(const std::string &name) const;
+    // The iBUG-68 index (0-based) of point i, or -1.
+    int ibugIndex(int i) const { return mIbug.at(std::size_t(i)); }
+
+    // Indices of points that name the mouth's landmarks used by measurements.
+    int leftCorner() const { return 14; }       // outer lip, image left
+    int rightCorner() const { return 20; }      // outer lip, image right
+    int upperInnerMiddle() const { return 28; } // inner lip, upper, on the midline
+    int lowerInnerMiddle() const { return 32; } // inner lip, lower, on the midline
+    int chin() const { return 6; }              // jaw, iBUG 8
+
+    std::vector<int> innerLip() const { return contour("inner lip")->points; }
+    std::vector<int> outerLip() const { return contour("outer lip")->points; }
+    std::vector<int> jaw() const { return contour("jaw")->points; }
+
+private:
+    std::string mName;
+    std::vector<std::string> mPointNames;
+    std::vector<int> mIbug;
+    std::vector<LandmarkContour> mContours;
+};
+
+} // namespace dv
