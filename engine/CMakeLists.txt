@@ -8,7 +8,23 @@ find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil libswresample)
 
+# Text data built into the engine: the sample corpus's sentences and Festival's labels of
+# them. They live in tests/data/sample/ because they are also what the tests read.
+set(DV_SAMPLE_DATA ${PROJECT_SOURCE_DIR}/tests/data/sample/sentences.txt
+                   ${PROJECT_SOURCE_DIR}/tests/data/sample/festival-phones.txt)
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/sampledata.cpp
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/sampledata.cpp -DNAMESPACE=dv::sample
+          "-DNAMES=kSentencesText|kFestivalPhonesText"
+          "-DFILES=${PROJECT_SOURCE_DIR}/tests/data/sample/sentences.txt|${PROJECT_SOURCE_DIR}/tests/data/sample/festival-phones.txt"
+          -P ${PROJECT_SOURCE_DIR}/cmake/DvEmbedText.cmake
+  DEPENDS ${DV_SAMPLE_DATA} ${PROJECT_SOURCE_DIR}/cmake/DvEmbedText.cmake
+  COMMENT "Embedding the sample corpus's text data"
+  VERBATIM)
+
 add_library(dv_engine STATIC
+  ${CMAKE_CURRENT_BINARY_DIR}/sampledata.cpp
+  src/aam/landmarkscheme.cpp
   src/core/error.cpp
   src/core/phoneset.cpp
   src/core/tier.cpp
@@ -26,6 +42,13 @@ add_library(dv_engine STATIC
   src/store/schema.h
   src/store/sqlite.cpp
   src/store/sqlite.h
+  src/sample/articulation.cpp
+  src/sample/mouthmodel.cpp
+  src/sample/phonetics.cpp
+  src/sample/random.h
+  src/sample/renderer.cpp
+  src/sample/samplecorpus.cpp
+  src/sample/sampledata.h
 )
 add_library(dv::engine ALIAS dv_engine)
 

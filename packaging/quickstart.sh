@@ -1,11 +1,12 @@
 #!/bin/sh
-# The README's main command: installs the dependencies, builds DV Studio, runs the main
-# job on the example data in the repository, and opens the result in the studio.
+# The README's main command: installs the dependencies, builds DV Studio, makes a project
+# from the built-in sample corpus and opens it in the studio, playing the first utterance.
 #
-# The example data are two real GRID corpus clips (tests/data/real/video; a real speaker,
-# 25 fps) with the word alignment of one of them.
+# The sample corpus is SYNTHETIC: a rendered talking mouth speaking Harvard sentences with
+# Festival's voice, with the true landmarks and articulation of every frame.
 #
 #   DV_NO_GUI=1 packaging/quickstart.sh    do everything but open the studio
+#   DV_SENTENCES=100 packaging/quickstart.sh
 set -eu
 cd "$(dirname "$0")/.."
 root="$(pwd)"
@@ -16,18 +17,14 @@ cmake --build --preset release
 
 bin="$root/build/release/bin"
 work="${DV_QUICKSTART_DIR:-$root/build/quickstart}"
-mkdir -p "$work/media"
-cp -f tests/data/real/video/grid-id2_vcd_swwp2s.mpg "$work/media/swwp2s.mpg"
-cp -f tests/data/real/video/grid-swwp2s.align "$work/media/swwp2s.align"
-cp -f tests/data/real/video/grid-bbaf2n.mpg "$work/media/bbaf2n.mpg"
-
-project="$work/example.dvproj"
-"$bin/dvtool" new --force "$project"
-"$bin/dvtool" import "$project" "$work/media"
+mkdir -p "$work"
+project="$work/sample.dvproj"
+rm -rf "$work/sample-sample"
+"$bin/dvtool" new --force --from-sample --sentences "${DV_SENTENCES:-20}" "$project"
 "$bin/dvtool" info --utterances "$project"
 
 if [ -z "${DV_NO_GUI:-}" ] && { [ -n "${DISPLAY:-}" ] || [ -n "${WAYLAND_DISPLAY:-}" ]; }; then
-    exec "$bin/dvstudio" "$project"
+    exec "$bin/dvstudio" --play "$project"
 fi
 echo "No display (or DV_NO_GUI set): open the project later with"
-echo "  $bin/dvstudio $project"
+echo "  $bin/dvstudio --play $project"

@@ -14,8 +14,9 @@ add_executable(dvtool
   dvtool/cli.h
   dvtool/cmd_project.cpp
   dvtool/cmd_labels.cpp
+  dvtool/cmd_sample.cpp
 )
-target_link_libraries(dvtool PRIVATE dv::pluginapi dv::appsupport dv::engine dv::warnings dv::sanitizers dv::qt_strict)
+target_link_libraries(dvtool PRIVATE dv::pluginapi dv::appsupport dv::engine dv::warnings dv::sanitizers dv::qt_strict Qt6::Gui)
 target_compile_definitions(dvtool PRIVATE DV_VERSION="${PROJECT_VERSION}")
 install(TARGETS dvtool RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
 

@@ -7,8 +7,12 @@ add_library(dv_ui STATIC
   commands/commandids.h
   commands/labelcommands.cpp
   commands/labelcommands.h
+  dialogs/backgroundtask.cpp
+  dialogs/backgroundtask.h
   dialogs/importdialog.cpp
   dialogs/importdialog.h
+  dialogs/samplecorpusdialog.cpp
+  dialogs/samplecorpusdialog.h
   document/projectdocument.cpp
   document/projectdocument.h
   editors/corpuseditor.cpp

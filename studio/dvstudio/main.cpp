@@ -20,6 +20,9 @@ int main(int argc, char *argv[])
         "main", "DV Studio: dynamic visemes from speech video, speech animation for any character."));
     parser.addHelpOption();
     parser.addVersionOption();
+    const QCommandLineOption play(QStringLiteral("play"),
+                                  QCoreApplication::translate("main", "Open the labelling editor and play the first utterance."));
+    parser.addOption(play);
     parser.addPositionalArgument(QStringLiteral("project"),
                                  QCoreApplication::translate("main", "The project (.dvproj) to open."),
                                  QStringLiteral("[PROJECT]"));
@@ -30,7 +33,7 @@ int main(int argc, char *argv[])
     dv::MainWindow window(&plugins);
     window.show();
     const QStringList args = parser.positionalArguments();
-    if (!args.isEmpty())
-        window.openProject(QFileInfo(args.first()).absoluteFilePath());
+    if (!args.isEmpty() && window.openProject(QFileInfo(args.first()).absoluteFilePath()) && parser.isSet(play))
+        window.playFirstUtterance();
     return app.exec();
 }

@@ -16,6 +16,10 @@
 
 #include <functional>
 
+namespace dv {
+class Project;
+}
+
 namespace dvtool {
 
 struct Tr
@@ -114,5 +118,9 @@ private:
 // Registers every dvtool command.
 void registerProjectCommands(Cli &cli);
 void registerLabelCommands(Cli &cli);
+void registerSampleCommands(Cli &cli);
+
+QList<Option> newFromSampleOptions();
+int generateSampleIntoProject(Invocation &inv, dv::Project &project);
 
 } // namespace dvtool

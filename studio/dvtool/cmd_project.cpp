@@ -32,11 +32,19 @@ int runNew(Invocation &inv)
         for (const QString &suffix : {QString(), QStringLiteral("-wal"), QStringLiteral("-shm")})
             QFile::remove(path + suffix);
     }
+    std::unique_ptr<dv::Project> project;
     try {
-        auto project = dv::Project::create(dv::toPath(path));
+        project = dv::Project::create(dv::toPath(path));
         inv.out() << Tr::tr("Created %1").arg(dv::toQString(project->path())) << Qt::endl;
     } catch (const dv::Error &e) {
         return inv.fail(dv::toQString(e.what()));
+    }
+    if (inv.isSet(QStringLiteral("from-sample")))
+        return generateSampleIntoProject(inv, *project);
+    for (const QString &o : {QStringLiteral("sentences"), QStringLiteral("seed"), QStringLiteral("size"),
+                             QStringLiteral("landmarks-only"), QStringLiteral("speech"), QStringLiteral("threads")}) {
+        if (inv.isSet(o))
+            inv.err() << Tr::tr("warning: --%1 applies only with --from-sample").arg(o) << Qt::endl;
     }
     return Success;
 }
@@ -192,7 +200,11 @@ void registerProjectCommands(Cli &cli)
              Tr::tr("Creates the project file PROJECT (conventionally ending in .dvproj). A project is one SQLite "
                     "file that refers to media by paths relative to itself and holds labels, landmarks, models "
                     "and results."),
-             {{QStringLiteral("force"), QChar(), {}, Tr::tr("Replace PROJECT if it is already a project")}},
+             [] {
+                 QList<Option> o{{QStringLiteral("force"), QChar(), {}, Tr::tr("Replace PROJECT if it is already a project")}};
+                 o << newFromSampleOptions();
+                 return o;
+             }(),
              1,
              1,
              runNew});

@@ -13,5 +13,6 @@ int main(int argc, char *argv[])
     dvtool::Cli cli;
     dvtool::registerProjectCommands(cli);
     dvtool::registerLabelCommands(cli);
+    dvtool::registerSampleCommands(cli);
     return cli.run(QCoreApplication::arguments());
 }

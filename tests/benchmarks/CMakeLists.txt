@@ -10,3 +10,4 @@ function(dv_add_benchmark name)
 endfunction()
 
 dv_add_benchmark(bench_io SOURCES bench_io.cpp)
+dv_add_benchmark(bench_sample SOURCES bench_sample.cpp)

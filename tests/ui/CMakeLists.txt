@@ -24,3 +24,4 @@ endfunction()
 
 dv_add_qt_test(test_labellingeditor SOURCES labelling/test_labellingeditor.cpp)
 dv_add_qt_test(test_corpuseditor SOURCES labelling/test_corpuseditor.cpp)
+dv_add_qt_test(test_samplecorpusgui SOURCES sample/test_samplecorpusgui.cpp)

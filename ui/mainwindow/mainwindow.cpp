@@ -1,10 +1,16 @@
 #include "mainwindow.h"
 
+#include "dialogs/backgroundtask.h"
+#include "dialogs/samplecorpusdialog.h"
 #include "document/projectdocument.h"
+#include "dv/plugin/qtconvert.h"
+#include "dv/sample/samplecorpus.h"
+#include "dv/store/importer.h"
 #include "dv/plugin/labelio.h"
 #include "dv/plugin/pluginmanager.h"
 #include "editors/corpuseditor.h"
 #include "editors/labellingeditor.h"
+#include "media/playback.h"
 #include "recentfiles.h"
 
 #include <QActionGroup>
@@ -93,6 +99,7 @@ void MainWindow::createMenus()
     QAction *newAct = file->addAction(QIcon::fromTheme(QStringLiteral("document-new")), tr("&New Project..."), this,
                                       &MainWindow::chooseAndCreate);
     newAct->setShortcut(QKeySequence::New);
+    file->addAction(tr("New Project from &Sample Corpus..."), this, &MainWindow::chooseAndCreateFromSample);
     QAction *openAct = file->addAction(QIcon::fromTheme(QStringLiteral("document-open")), tr("&Open Project..."), this,
                                        &MainWindow::chooseAndOpen);
     openAct->setShortcut(QKeySequence::Open);
@@ -242,6 +249,83 @@ bool MainWindow::newProject(const QString &path)
     mRecent->add(path);
     showEditor(QStringLiteral("corpus"));
     return true;
+}
+
+bool MainWindow::newProjectFromSample(const QString &path, int sentences, quint64 seed, QSize frameSize)
+{
+    if (QFileInfo::exists(path)) {
+        reportError(tr("New Project from Sample Corpus"), tr("%1 already exists; choose another name.").arg(path));
+        return false;
+    }
+    QString error;
+    auto doc = ProjectDocument::create(path, &error);
+    if (!doc) {
+        reportError(tr("New Project from Sample Corpus"), error);
+        return false;
+    }
+    const QFileInfo info(doc->path());
+    sample::SampleCorpusOptions options;
+    options.outDir = toPath(info.absolutePath() + QLatin1Char('/') + info.completeBaseName() + QStringLiteral("-sample"));
+    options.sentences = sentences;
+    options.seed = seed;
+    options.width = frameSize.width();
+    options.height = frameSize.height();
+    QStringList notes;
+    ImportSummary imported;
+    ProjectDocument *document = doc.get();
+    const TaskResult result = runInBackground(
+        this, tr("Making the synthetic sample corpus..."),
+        [&](const ProgressCallback &progress) {
+            const sample::SampleCorpusSummary made = sample::generateSampleCorpus(
+                options, [&](double f, std::string_view step) { return progress(0.9 * f, step); });
+            for (const std::string &n : made.notes)
+                notes << toQString(n);
+            ImportOptions io;
+            io.synthetic = true;
+            imported = document->importSources(planFolderImport(options.outDir).sources, io,
+                                               [&](double f, std::string_view step) { return progress(0.9 + 0.1 * f, step); });
+        },
+        &error);
+    doc->reloadUtterances();
+    setDocument(std::move(doc));
+    mRecent->add(path);
+    if (result == TaskResult::Failed) {
+        reportError(tr("New Project from Sample Corpus"), error);
+        return false;
+    }
+    if (result == TaskResult::Cancelled || imported.cancelled) {
+        statusBar()->showMessage(tr("Cancelled: the project holds the %n utterance(s) imported before that", nullptr,
+                                    int(mDocument->utterances().size())),
+                                 10000);
+        return false;
+    }
+    QString message = tr("Made %n synthetic utterance(s) in %1", nullptr, imported.imported).arg(toQString(options.outDir));
+    if (!notes.isEmpty())
+        message += QStringLiteral(" (") + notes.join(QStringLiteral("; ")) + QLatin1Char(')');
+    statusBar()->showMessage(message, 15000);
+    showEditor(QStringLiteral("labelling"));
+    return true;
+}
+
+void MainWindow::playFirstUtterance()
+{
+    if (!mDocument || mDocument->utterances().empty())
+        return;
+    mDocument->setCurrentUtterance(mDocument->utterances().front().id);
+    showEditor(QStringLiteral("labelling"));
+    mLabelling->playback()->play(0);
+}
+
+void MainWindow::chooseAndCreateFromSample()
+{
+    SampleCorpusDialog dialog(this);
+    QSettings settings;
+    const QString folder = settings.value(QStringLiteral("project/lastFolder"), QDir::homePath()).toString();
+    dialog.setProjectPath(QDir(folder).filePath(QStringLiteral("sample.dvproj")));
+    if (dialog.exec() != QDialog::Accepted)
+        return;
+    settings.setValue(QStringLiteral("project/lastFolder"), QFileInfo(dialog.projectPath()).absolutePath());
+    newProjectFromSample(dialog.projectPath(), dialog.sentences(), dialog.seed(), dialog.frameSize());
 }
 
 void MainWindow::closeProject()

@@ -34,7 +34,13 @@ public:
     // Opens a project; on failure tells the user and returns false (the file is untouched).
     bool openProject(const QString &path);
     bool newProject(const QString &path);
+    // Creates a project at `path` filled with `sentences` utterances of the synthetic sample
+    // corpus (made in <path stem>-sample/ beside it), in the background with progress and
+    // cancel. Returns false and tells the user if it failed or was cancelled.
+    bool newProjectFromSample(const QString &path, int sentences, quint64 seed, QSize frameSize);
     void closeProject();
+    // Shows the labelling editor on the first utterance and plays it (dvstudio --play).
+    void playFirstUtterance();
 
     ProjectDocument *document() const { return mDocument.get(); }
     Editor *currentEditor() const { return mCurrent; }
@@ -51,6 +57,7 @@ private:
     void createMenus();
     void chooseAndOpen();
     void chooseAndCreate();
+    void chooseAndCreateFromSample();
     void setDocument(std::unique_ptr<ProjectDocument> document);
     void updateTitle();
     void reportError(const QString &title, const QString &message);

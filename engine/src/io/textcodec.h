@@ -1,6 +1,8 @@
 #pragma once
 // Text decoding and number formatting shared by the label readers and writers.
 
+#include "dv/io/fileutil.h"
+
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -10,12 +12,6 @@ namespace dv::io {
 
 enum class Encoding { Utf8, Utf8Bom, Utf16LE, Utf16BE };
 
-// The whole file, as bytes. Throws dv::Error naming the path when it cannot be read.
-std::string readFileBytes(const std::filesystem::path &path);
-
-// Writes `bytes` to `path` safely: to a temporary file beside it, flushed, then renamed
-// over the target, so that a failed or interrupted write leaves the old file intact.
-void writeFileAtomically(const std::filesystem::path &path, std::string_view bytes);
 
 // Decodes file bytes to UTF-8: a UTF-8 or UTF-16 (LE/BE) byte-order mark is honoured;
 // without one the bytes must be valid UTF-8. A NUL byte in the first bytes without a BOM is

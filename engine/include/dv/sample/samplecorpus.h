@@ -1,0 +1,105 @@
+#pragma once
+// The built-in sample corpus: a deterministic generator of a small, fully synthetic
+// speech-video corpus with ground truth, standing in for the paper's 8 hours of TIMIT
+// sentences (§3), which cannot be downloaded. Everything it writes is marked synthetic.
+//
+// Per utterance <name> it writes into the output folder:
+//   <name>.mp4            frontal lower-face video at 30000/1001 fps (not in landmarks-only mode)
+//   <name>.wav            Festival's 16 kHz speech (when Festival speaks the sentences)
+//   <name>.TextGrid       words and phones tiers (acoustic times)
+//   <name>.landmarks.csv  the 34 landmarks per frame, in pixels (ground truth)
+//   <name>.params.csv     the articulatory parameters, head pose and lighting per frame
+// and corpus.json (what was generated, and how) and README.txt.
+
+#include "dv/core/image.h"
+#include "dv/core/progress.h"
+#include "dv/core/timebase.h"
+#include "dv/sample/articulation.h"
+#include "dv/sample/mouthmodel.h"
+#include "dv/sample/phonetics.h"
+
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace dv::sample {
+
+enum class SpeechSource {
+    Automatic, // Festival when it is installed, else the shipped labels (without audio)
+    Festival,  // Festival, or fail
+    Shipped,   // the shipped labels: no audio, but no Festival needed
+};
+
+struct SampleCorpusOptions
+{
+    std::filesystem::path outDir;
+    int sentences = 20;       // how many utterances; beyond the 720 built-in sentences they repeat
+    std::uint64_t seed = 1;   // every random choice follows from it
+    int width = 320;          // frame size in pixels
+    int height = 240;
+    bool landmarksOnly = false; // no video and no audio: landmarks, parameters and labels only
+    SpeechSource speech = SpeechSource::Automatic;
+    int threads = 0;          // 0: one per core
+
+    bool isValid(std::string *error) const;
+};
+
+struct SampleCorpusSummary
+{
+    std::filesystem::path outDir;
+    int utterances = 0;
+    std::int64_t frames = 0;
+    double seconds = 0;
+    bool festival = false;  // Festival spoke the sentences (and there is audio)
+    bool video = false;
+    std::vector<std::string> notes; // e.g. why Festival was not used
+    std::vector<std::string> names; // utterance names, in order
+
+    std::string briefReport() const;
+};
+
+// Generates the corpus. Throws dv::Error for bad options or when a file cannot be
+// written; Cancelled when `progress` says stop (files written so far stay).
+SampleCorpusSummary generateSampleCorpus(const SampleCorpusOptions &options, const ProgressCallback &progress = {});
+
+// ---- Building blocks, also used by tests, benchmarks and the contact sheet.
+
+// One utterance's plan: which sentence, spoken how.
+struct UtterancePlan
+{
+    std::string name;
+    SpokenSentence speech;  // with the utterance's speaking rate applied
+    double stretch = 1.0;   // speaking rate: durations times this
+    ArticulationStyle style;
+    std::uint64_t seed = 0; // head motion, lighting and noise
+};
+
+// The plans for `count` utterances: sentences in a seed-dependent order, each with its
+// own speaking rate, articulation strength and visual lead.
+std::vector<UtterancePlan> planUtterances(int count, std::uint64_t seed);
+
+// Everything about one utterance's frames that is ground truth.
+struct UtteranceMotion
+{
+    TimeBase fps = TimeBase::ntsc();
+    std::vector<Articulation> articulation;
+    std::vector<HeadPose> pose;
+    std::vector<double> lighting;
+    std::vector<MouthShape> shapes;
+};
+
+UtteranceMotion simulate(const UtterancePlan &plan, const FrameLayout &layout);
+
+// Ground-truth files.
+void writeLandmarksCsv(const std::filesystem::path &path, const UtteranceMotion &motion);
+std::vector<std::array<Point2, 34>> readLandmarksCsv(const std::filesystem::path &path);
+void writeParamsCsv(const std::filesystem::path &path, const UtteranceMotion &motion);
+
+// A contact sheet: one frame of each of the given kinds of phone (e.g. "aa", "m", "uw",
+// "f"), picked where the phone is most typical in the first utterance that has it, with
+// captions. Returns the RGB image.
+Image contactSheet(const std::vector<std::string> &phones, std::uint64_t seed, int width, int height);
+
+} // namespace dv::sample
