@@ -2,6 +2,13 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="en_US">
 <context>
+    <name>QProgressDialog</name>
+    <message>
+        <source>Cancel</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>dv::AddBoundary</name>
     <message>
         <source>Add Boundary</source>
@@ -525,6 +532,36 @@
         <source>&lt;h3&gt;DV Studio %1&lt;/h3&gt;&lt;p&gt;Dynamic visemes from speech video, and speech animation from dynamic visemes, after Taylor, Mahler, Theobald and Matthews, &lt;i&gt;Dynamic Units of Visual Speech&lt;/i&gt; (SCA 2012).&lt;/p&gt;</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>New Project from &amp;Sample Corpus...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>New Project from Sample Corpus</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 already exists; choose another name.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Making the synthetic sample corpus...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Cancelled: the project holds the %n utterance(s) imported before that</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Made %n synthetic utterance(s) in %1</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>dv::MoveBoundary</name>
@@ -597,6 +634,65 @@
     <name>dv::RenameInterval</name>
     <message>
         <source>Rename Interval</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>dv::SampleCorpusDialog</name>
+    <message>
+        <source>New Project from Sample Corpus</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The sample corpus is &lt;b&gt;synthetic&lt;/b&gt;: a rendered talking mouth speaking Harvard sentences with Festival&apos;s voice, with the true landmarks and articulation of every frame. It is for trying the studio and testing the pipeline; no person was recorded.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Browse...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>About 3 seconds of speech each; 100 sentences take well under a minute to make</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The same seed makes the same corpus</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>320 × 240</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>640 × 480</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Project file:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Sentences:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>S&amp;eed:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Frame size:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Create</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sample Project</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>DV Studio projects (*.dvproj)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1018,6 +1114,151 @@
         <source>List the utterances too</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>warning: --%1 applies only with --from-sample</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--sentences needs a positive whole number, not &apos;%1&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--seed needs a whole number, not &apos;%1&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--size needs WIDTHxHEIGHT, e.g. 320x240, not &apos;%1&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--speech is auto, festival or shipped, not &apos;%1&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--threads needs a positive whole number</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>How many utterances (default 20)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Seed of every random choice (default 1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Frame size in pixels (default 320x240)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Skip rendering and audio: labels and ground truth only (fast; for scale tests)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Who speaks: Festival when installed (auto), Festival or fail, or the shipped labels without audio</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Worker threads (default: one per core)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>note: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the sample corpus was made in %1 but not all of it was imported</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Imported %n synthetic utterance(s) from %1</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>interrupted</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Fill the project with the synthetic sample corpus, made in PROJECT-sample/ beside it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--out DIR is required</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Made %n synthetic utterance(s), %1 s, %2 frames, in %3</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>interrupted; the utterances finished so far are in %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--out FILE.png is required</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: cannot be written</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Wrote %1 (%2x%3); the faces are synthetic</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Wrote the phones of %n sentence(s) to %1</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The folder to write (required)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Make the synthetic sample corpus (video, audio, labels, ground truth)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Makes a synthetic corpus of a talking mouth with full ground truth: for each utterance a frontal lower-face video at 30000/1001 fps, Festival&apos;s speech, a TextGrid with words and phones, and the 34 landmarks and articulatory parameters of every frame. The sentences are the Harvard sentences. The same seed always makes the same corpus. Nothing in it is a recording of a person.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Comma-separated phones to show (default aa,m,uw,f: open vowel, closure, rounded vowel, f)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The image to write (required)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Draw a contact sheet of sample-corpus frames</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Renders one sample-corpus frame for each of the given phones, where the phone is most typical, with captions, into one image: a quick look at what the synthetic mouth does.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Have Festival speak the built-in sentences and write their phone labels</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Runs Festival on the built-in sentences and writes the phones and words with their times in the format of tests/data/sample/festival-phones.txt, which is how that file is made.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Only the first N sentences</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>main</name>
@@ -1027,6 +1268,10 @@
     </message>
     <message>
         <source>The project (.dvproj) to open.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open the labelling editor and play the first utterance.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
