@@ -24,7 +24,16 @@ add_custom_command(
 
 add_library(dv_engine STATIC
   ${CMAKE_CURRENT_BINARY_DIR}/sampledata.cpp
+  src/aam/aammodel.cpp
+  src/aam/fitter.cpp
   src/aam/landmarkscheme.cpp
+  src/aam/modeldata.h
+  src/aam/pca.cpp
+  src/aam/procrustes.cpp
+  src/aam/pts.cpp
+  src/aam/tracker.cpp
+  src/aam/triangulation.cpp
+  src/aam/warp.cpp
   src/core/error.cpp
   src/core/phoneset.cpp
   src/core/tier.cpp

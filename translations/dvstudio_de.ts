@@ -5,7 +5,7 @@
     <name>QProgressDialog</name>
     <message>
         <source>Cancel</source>
-        <translation type="unfinished">Abbrechen</translation>
+        <translation>Abbrechen</translation>
     </message>
 </context>
 <context>
@@ -534,32 +534,32 @@
     </message>
     <message>
         <source>New Project from &amp;Sample Corpus...</source>
-        <translation type="unfinished"></translation>
+        <translation>Neues Projekt aus Beispiel&amp;korpus …</translation>
     </message>
     <message>
         <source>New Project from Sample Corpus</source>
-        <translation type="unfinished"></translation>
+        <translation>Neues Projekt aus Beispielkorpus</translation>
     </message>
     <message>
         <source>%1 already exists; choose another name.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 existiert bereits; wählen Sie einen anderen Namen.</translation>
     </message>
     <message>
         <source>Making the synthetic sample corpus...</source>
-        <translation type="unfinished"></translation>
+        <translation>Das synthetische Beispielkorpus wird erzeugt …</translation>
     </message>
     <message numerus="yes">
         <source>Cancelled: the project holds the %n utterance(s) imported before that</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Abgebrochen: Das Projekt enthält die %n zuvor importierte Äußerung</numerusform>
+            <numerusform>Abgebrochen: Das Projekt enthält die %n zuvor importierten Äußerungen</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>Made %n synthetic utterance(s) in %1</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n synthetische Äußerung in %1 erzeugt</numerusform>
+            <numerusform>%n synthetische Äußerungen in %1 erzeugt</numerusform>
         </translation>
     </message>
 </context>
@@ -641,59 +641,59 @@
     <name>dv::SampleCorpusDialog</name>
     <message>
         <source>New Project from Sample Corpus</source>
-        <translation type="unfinished"></translation>
+        <translation>Neues Projekt aus Beispielkorpus</translation>
     </message>
     <message>
         <source>The sample corpus is &lt;b&gt;synthetic&lt;/b&gt;: a rendered talking mouth speaking Harvard sentences with Festival&apos;s voice, with the true landmarks and articulation of every frame. It is for trying the studio and testing the pipeline; no person was recorded.</source>
-        <translation type="unfinished"></translation>
+        <translation>Das Beispielkorpus ist &lt;b&gt;synthetisch&lt;/b&gt;: ein gerenderter sprechender Mund, der Harvard-Sätze mit der Stimme von Festival spricht, mit den exakten Landmarken und der Artikulation jedes Bildes. Es dient zum Ausprobieren des Studios und zum Testen der Verarbeitungskette; es wurde keine Person aufgenommen.</translation>
     </message>
     <message>
         <source>Browse...</source>
-        <translation type="unfinished"></translation>
+        <translation>Durchsuchen …</translation>
     </message>
     <message>
         <source>About 3 seconds of speech each; 100 sentences take well under a minute to make</source>
-        <translation type="unfinished"></translation>
+        <translation>Jeweils etwa 3 Sekunden Sprache; 100 Sätze sind in deutlich unter einer Minute erzeugt</translation>
     </message>
     <message>
         <source>The same seed makes the same corpus</source>
-        <translation type="unfinished"></translation>
+        <translation>Derselbe Startwert erzeugt dasselbe Korpus</translation>
     </message>
     <message>
         <source>320 × 240</source>
-        <translation type="unfinished"></translation>
+        <translation>320 × 240</translation>
     </message>
     <message>
         <source>640 × 480</source>
-        <translation type="unfinished"></translation>
+        <translation>640 × 480</translation>
     </message>
     <message>
         <source>&amp;Project file:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Projektdatei:</translation>
     </message>
     <message>
         <source>&amp;Sentences:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Sätze:</translation>
     </message>
     <message>
         <source>S&amp;eed:</source>
-        <translation type="unfinished"></translation>
+        <translation>S&amp;tartwert:</translation>
     </message>
     <message>
         <source>&amp;Frame size:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Bildgröße:</translation>
     </message>
     <message>
         <source>&amp;Create</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Erstellen</translation>
     </message>
     <message>
         <source>Sample Project</source>
-        <translation type="unfinished"></translation>
+        <translation>Beispielprojekt</translation>
     </message>
     <message>
         <source>DV Studio projects (*.dvproj)</source>
-        <translation type="unfinished">Projekte von DV Studio (*.dvproj)</translation>
+        <translation>Projekte von DV Studio (*.dvproj)</translation>
     </message>
 </context>
 <context>
@@ -1116,148 +1116,148 @@
     </message>
     <message>
         <source>warning: --%1 applies only with --from-sample</source>
-        <translation type="unfinished"></translation>
+        <translation>Warnung: --%1 gilt nur zusammen mit --from-sample</translation>
     </message>
     <message>
         <source>--sentences needs a positive whole number, not &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>--sentences erwartet eine positive ganze Zahl, nicht »%1«</translation>
     </message>
     <message>
         <source>--seed needs a whole number, not &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>--seed erwartet eine ganze Zahl, nicht »%1«</translation>
     </message>
     <message>
         <source>--size needs WIDTHxHEIGHT, e.g. 320x240, not &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>--size erwartet WIDTHxHEIGHT, z. B. 320x240, nicht »%1«</translation>
     </message>
     <message>
         <source>--speech is auto, festival or shipped, not &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>--speech ist auto, festival oder shipped, nicht »%1«</translation>
     </message>
     <message>
         <source>--threads needs a positive whole number</source>
-        <translation type="unfinished"></translation>
+        <translation>--threads erwartet eine positive ganze Zahl</translation>
     </message>
     <message>
         <source>How many utterances (default 20)</source>
-        <translation type="unfinished"></translation>
+        <translation>Anzahl der Äußerungen (Standard: 20)</translation>
     </message>
     <message>
         <source>Seed of every random choice (default 1)</source>
-        <translation type="unfinished"></translation>
+        <translation>Startwert für alle Zufallsentscheidungen (Standard: 1)</translation>
     </message>
     <message>
         <source>Frame size in pixels (default 320x240)</source>
-        <translation type="unfinished"></translation>
+        <translation>Bildgröße in Pixeln (Standard: 320x240)</translation>
     </message>
     <message>
         <source>Skip rendering and audio: labels and ground truth only (fast; for scale tests)</source>
-        <translation type="unfinished"></translation>
+        <translation>Rendern und Audio überspringen: nur Etiketten und Referenzdaten (schnell; für Skalierungstests)</translation>
     </message>
     <message>
         <source>Who speaks: Festival when installed (auto), Festival or fail, or the shipped labels without audio</source>
-        <translation type="unfinished"></translation>
+        <translation>Wer spricht: Festival, sofern installiert (auto), nur Festival (sonst Fehler) oder die mitgelieferten Etiketten ohne Audio</translation>
     </message>
     <message>
         <source>Worker threads (default: one per core)</source>
-        <translation type="unfinished"></translation>
+        <translation>Arbeitsthreads (Standard: einer pro Kern)</translation>
     </message>
     <message>
         <source>note: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Hinweis: %1</translation>
     </message>
     <message>
         <source>the sample corpus was made in %1 but not all of it was imported</source>
-        <translation type="unfinished"></translation>
+        <translation>das Beispielkorpus wurde in %1 erzeugt, aber nicht vollständig importiert</translation>
     </message>
     <message numerus="yes">
         <source>Imported %n synthetic utterance(s) from %1</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n synthetische Äußerung aus %1 importiert</numerusform>
+            <numerusform>%n synthetische Äußerungen aus %1 importiert</numerusform>
         </translation>
     </message>
     <message>
         <source>interrupted</source>
-        <translation type="unfinished"></translation>
+        <translation>unterbrochen</translation>
     </message>
     <message>
         <source>Fill the project with the synthetic sample corpus, made in PROJECT-sample/ beside it</source>
-        <translation type="unfinished"></translation>
+        <translation>Das Projekt mit dem synthetischen Beispielkorpus füllen, das daneben in PROJECT-sample/ erzeugt wird</translation>
     </message>
     <message>
         <source>--out DIR is required</source>
-        <translation type="unfinished"></translation>
+        <translation>--out DIR ist erforderlich</translation>
     </message>
     <message numerus="yes">
         <source>Made %n synthetic utterance(s), %1 s, %2 frames, in %3</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n synthetische Äußerung, %1 s, %2 Bilder, in %3 erzeugt</numerusform>
+            <numerusform>%n synthetische Äußerungen, %1 s, %2 Bilder, in %3 erzeugt</numerusform>
         </translation>
     </message>
     <message>
         <source>interrupted; the utterances finished so far are in %1</source>
-        <translation type="unfinished"></translation>
+        <translation>unterbrochen; die bisher fertiggestellten Äußerungen liegen in %1</translation>
     </message>
     <message>
         <source>--out FILE.png is required</source>
-        <translation type="unfinished"></translation>
+        <translation>--out FILE.png ist erforderlich</translation>
     </message>
     <message>
         <source>%1: cannot be written</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: kann nicht geschrieben werden</translation>
     </message>
     <message>
         <source>Wrote %1 (%2x%3); the faces are synthetic</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 geschrieben (%2x%3); die Gesichter sind synthetisch</translation>
     </message>
     <message numerus="yes">
         <source>Wrote the phones of %n sentence(s) to %1</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Laute von %n Satz nach %1 geschrieben</numerusform>
+            <numerusform>Laute von %n Sätzen nach %1 geschrieben</numerusform>
         </translation>
     </message>
     <message>
         <source>The folder to write (required)</source>
-        <translation type="unfinished"></translation>
+        <translation>Der zu schreibende Ordner (erforderlich)</translation>
     </message>
     <message>
         <source>Make the synthetic sample corpus (video, audio, labels, ground truth)</source>
-        <translation type="unfinished"></translation>
+        <translation>Das synthetische Beispielkorpus erzeugen (Video, Audio, Etiketten, Referenzdaten)</translation>
     </message>
     <message>
         <source>Makes a synthetic corpus of a talking mouth with full ground truth: for each utterance a frontal lower-face video at 30000/1001 fps, Festival&apos;s speech, a TextGrid with words and phones, and the 34 landmarks and articulatory parameters of every frame. The sentences are the Harvard sentences. The same seed always makes the same corpus. Nothing in it is a recording of a person.</source>
-        <translation type="unfinished"></translation>
+        <translation>Erzeugt ein synthetisches Korpus eines sprechenden Mundes mit vollständigen Referenzdaten: für jede Äußerung ein frontales Video der unteren Gesichtshälfte mit 30000/1001 fps, die von Festival erzeugte Sprache, ein TextGrid mit Wörtern und Lauten sowie die 34 Landmarken und artikulatorischen Parameter jedes Bildes. Die Sätze sind die Harvard-Sätze. Derselbe Startwert erzeugt immer dasselbe Korpus. Nichts darin ist die Aufnahme einer Person.</translation>
     </message>
     <message>
         <source>Comma-separated phones to show (default aa,m,uw,f: open vowel, closure, rounded vowel, f)</source>
-        <translation type="unfinished"></translation>
+        <translation>Die anzuzeigenden Laute, durch Kommas getrennt (Standard: aa,m,uw,f – offener Vokal, Verschluss, gerundeter Vokal, f)</translation>
     </message>
     <message>
         <source>The image to write (required)</source>
-        <translation type="unfinished"></translation>
+        <translation>Die zu schreibende Bilddatei (erforderlich)</translation>
     </message>
     <message>
         <source>Draw a contact sheet of sample-corpus frames</source>
-        <translation type="unfinished"></translation>
+        <translation>Einen Kontaktabzug aus Bildern des Beispielkorpus zeichnen</translation>
     </message>
     <message>
         <source>Renders one sample-corpus frame for each of the given phones, where the phone is most typical, with captions, into one image: a quick look at what the synthetic mouth does.</source>
-        <translation type="unfinished"></translation>
+        <translation>Rendert für jeden der angegebenen Laute ein Bild des Beispielkorpus an der Stelle, an der der Laut am typischsten ist, mit Beschriftungen in eine einzige Grafik: ein schneller Blick darauf, was der synthetische Mund tut.</translation>
     </message>
     <message>
         <source>Have Festival speak the built-in sentences and write their phone labels</source>
-        <translation type="unfinished"></translation>
+        <translation>Festival die eingebauten Sätze sprechen lassen und ihre Lautetiketten schreiben</translation>
     </message>
     <message>
         <source>Runs Festival on the built-in sentences and writes the phones and words with their times in the format of tests/data/sample/festival-phones.txt, which is how that file is made.</source>
-        <translation type="unfinished"></translation>
+        <translation>Lässt Festival die eingebauten Sätze sprechen und schreibt die Laute und Wörter mit ihren Zeiten im Format von tests/data/sample/festival-phones.txt; so wird diese Datei erzeugt.</translation>
     </message>
     <message>
         <source>Only the first N sentences</source>
-        <translation type="unfinished"></translation>
+        <translation>Nur die ersten N Sätze</translation>
     </message>
 </context>
 <context>
@@ -1272,7 +1272,7 @@
     </message>
     <message>
         <source>Open the labelling editor and play the first utterance.</source>
-        <translation type="unfinished"></translation>
+        <translation>Den Etikettier-Editor öffnen und die erste Äußerung abspielen.</translation>
     </message>
 </context>
 </TS>

@@ -550,16 +550,16 @@
     </message>
     <message numerus="yes">
         <source>Cancelled: the project holds the %n utterance(s) imported before that</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Cancelled: the project holds the %n utterance imported before that</numerusform>
+            <numerusform>Cancelled: the project holds the %n utterances imported before that</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>Made %n synthetic utterance(s) in %1</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Made %n synthetic utterance in %1</numerusform>
+            <numerusform>Made %n synthetic utterances in %1</numerusform>
         </translation>
     </message>
 </context>
@@ -1172,9 +1172,9 @@
     </message>
     <message numerus="yes">
         <source>Imported %n synthetic utterance(s) from %1</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Imported %n synthetic utterance from %1</numerusform>
+            <numerusform>Imported %n synthetic utterances from %1</numerusform>
         </translation>
     </message>
     <message>
@@ -1191,9 +1191,9 @@
     </message>
     <message numerus="yes">
         <source>Made %n synthetic utterance(s), %1 s, %2 frames, in %3</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Made %n synthetic utterance, %1 s, %2 frames, in %3</numerusform>
+            <numerusform>Made %n synthetic utterances, %1 s, %2 frames, in %3</numerusform>
         </translation>
     </message>
     <message>
@@ -1214,9 +1214,9 @@
     </message>
     <message numerus="yes">
         <source>Wrote the phones of %n sentence(s) to %1</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Wrote the phones of %n sentence to %1</numerusform>
+            <numerusform>Wrote the phones of %n sentences to %1</numerusform>
         </translation>
     </message>
     <message>

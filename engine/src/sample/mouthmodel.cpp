@@ -29,10 +29,11 @@ namespace {
 
 // The rest positions of the 17 points of a full iBUG jaw line, on a squarish curve round
 // the chin (a superellipse, so the face is broad at the mouth and the chin is not
-// pointed); the scheme keeps iBUG points 2..15.
+// pointed); the scheme keeps iBUG points 2..15, which reach up to the level of the
+// upper lip on one side and above it on the other, as on a real face.
 Point2 jawRest(double s)
 {
-    const double phi = s * 1.45;
+    const double phi = s * 1.85;
     const double e = 2.0 / 2.6;
     const double sx = std::sin(phi), cy = std::cos(phi);
     const double x = 1.42 * (sx < 0 ? -1.0 : 1.0) * std::pow(std::abs(sx), e);
@@ -81,11 +82,14 @@ MouthShape mouthShape(const Articulation &a, const HeadPose &pose, const FrameLa
     auto outerLower = [&](double u) {
         return Point2{u * halfOuter, yCorner + (yLO - yCorner) * std::pow(1.0 - u * u, 0.6)};
     };
+    // The inner corners lie between the lips on the midline, so closed lips meet along a
+    // line and the lower lip never rises above the corners of the opening.
+    const double yInnerCorner = std::clamp(yCorner, yUI, yLI);
     auto innerUpper = [&](double u) {
-        return Point2{u * halfInner, yCorner + (yUI - yCorner) * std::pow(1.0 - u * u, 0.8)};
+        return Point2{u * halfInner, yInnerCorner + (yUI - yInnerCorner) * std::pow(1.0 - u * u, 0.8)};
     };
     auto innerLower = [&](double u) {
-        return Point2{u * halfInner, yCorner + (yLI - yCorner) * std::pow(1.0 - u * u, 0.8)};
+        return Point2{u * halfInner, yInnerCorner + (yLI - yInnerCorner) * std::pow(1.0 - u * u, 0.8)};
     };
     auto img = [&](Point2 f) { return layout.toImage(f, pose); };
 
@@ -106,10 +110,10 @@ MouthShape mouthShape(const Articulation &a, const HeadPose &pose, const FrameLa
     for (int i = 4; i >= 0; --i)
         m.landmarks[std::size_t(k++)] = img(outerLower(outerU[i]));
     const double innerU[3] = {-0.45, 0.0, 0.45};
-    m.landmarks[std::size_t(k++)] = img({-halfInner, yCorner});
+    m.landmarks[std::size_t(k++)] = img({-halfInner, yInnerCorner});
     for (double u : innerU)
         m.landmarks[std::size_t(k++)] = img(innerUpper(u));
-    m.landmarks[std::size_t(k++)] = img({halfInner, yCorner});
+    m.landmarks[std::size_t(k++)] = img({halfInner, yInnerCorner});
     for (int i = 2; i >= 0; --i)
         m.landmarks[std::size_t(k++)] = img(innerLower(innerU[i]));
 
@@ -127,7 +131,7 @@ MouthShape mouthShape(const Articulation &a, const HeadPose &pose, const FrameLa
         const double u = -1.0 + 2.0 * i / kSteps;
         const double x = u * halfOuter;
         const double ui = std::clamp(x / halfInner, -1.0, 1.0);
-        Point2 p = std::abs(x) <= halfInner ? innerUpper(ui) : Point2{x, yCorner};
+        Point2 p = std::abs(x) <= halfInner ? innerUpper(ui) : Point2{x, yCorner + (yInnerCorner - yCorner) * (halfOuter - std::abs(x)) / std::max(1e-9, halfOuter - halfInner)};
         m.upperLip.push_back(img(p));
     }
     for (int i = 0; i <= kSteps; ++i)
@@ -137,7 +141,7 @@ MouthShape mouthShape(const Articulation &a, const HeadPose &pose, const FrameLa
     // The drawn jaw line runs on up towards the ears, out of the frame, so the neck
     // region below it has no edge of its own.
     for (int i = 0; i <= 80; ++i) {
-        const double s = -1.32 + 2.64 * i / 80.0;
+        const double s = -1.25 + 2.5 * i / 80.0;
         Point2 p = jawRest(s);
         const double w = std::clamp((p.y + 0.45) / 1.4, 0.0, 1.0);
         p.y += 1.1 * jawDrop * w;

@@ -6,6 +6,7 @@
 // is the width of the mouth at rest. The image is the face frame scaled, rotated and
 // moved by the head pose, with the mouth centre at FrameLayout::mouthCentre.
 
+#include "dv/core/geometry.h"
 #include "dv/sample/articulation.h"
 
 #include <array>
@@ -13,11 +14,7 @@
 
 namespace dv::sample {
 
-struct Point2
-{
-    double x = 0;
-    double y = 0;
-};
+using Point2 = dv::Point2d;
 
 // Slight head motion: translation in pixels, in-plane rotation in radians, scale factor.
 struct HeadPose

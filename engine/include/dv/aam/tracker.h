@@ -1,0 +1,71 @@
+#pragma once
+// Tracking: fitting the AAM to every frame of an utterance, each frame from the previous
+// frame's result, starting at the annotated frame nearest the start (annotated frames keep
+// their annotation). A frame whose residual, shape or jump from the previous frame says
+// the fit failed is flagged; the tracker then re-initialises from the nearest annotation
+// (or the starting shape) and keeps the better fit.
+
+#include "dv/aam/aammodel.h"
+#include "dv/aam/fitter.h"
+#include "dv/core/progress.h"
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace dv::aam {
+
+struct TrackOptions
+{
+    FitOptions fit;
+    double residualFactor = 1.0; // flag when the residual exceeds the model's threshold times this
+    double shapeSigma = 3.5;     // flag when a shape parameter leaves this many standard deviations
+    double maxJump = 0.25;       // flag when the points move on average more than this fraction
+                                 // of the mouth width from one frame to the next
+    int threads = 0;             // for trackVideos: 0 = one per core
+
+    bool isValid(std::string *error) const;
+};
+
+struct TrackedFrame
+{
+    Shape2d shape;
+    std::vector<double> c;
+    double residual = 0;
+    bool flagged = false;
+    bool reinitialised = false;
+    bool annotated = false; // the frame's annotation, not a fit
+    int iterations = 0;
+};
+
+struct TrackSummary
+{
+    int frames = 0;
+    int flagged = 0;
+    int reinitialised = 0;
+    double meanResidual = 0;
+    double seconds = 0; // wall time
+
+    std::string briefReport() const;
+};
+
+struct TrackInput
+{
+    std::filesystem::path video;
+    std::map<std::int64_t, Shape2d> annotations; // frame -> landmarks (image pixels)
+    Shape2d fallbackStart; // where to start when the utterance has no annotation
+};
+
+// Tracks one video. Throws dv::Error when the video cannot be read, Cancelled on request.
+std::vector<TrackedFrame> trackVideo(const AamModel &model, const TrackInput &input, const TrackOptions &options,
+                                     const ProgressCallback &progress = {}, TrackSummary *summary = nullptr);
+
+// Tracks several videos in parallel (each one frame after frame). `progress` is called
+// from the calling thread. Results come back in the order of `inputs`.
+std::vector<std::vector<TrackedFrame>> trackVideos(const AamModel &model, const std::vector<TrackInput> &inputs,
+                                                   const TrackOptions &options, const ProgressCallback &progress = {},
+                                                   TrackSummary *summary = nullptr);
+
+} // namespace dv::aam

@@ -1,0 +1,27 @@
+#pragma once
+// The mesh of a landmark scheme: a triangulation of its mean shape that respects the
+// contours (no triangle crosses the inner or outer lip line), and the appearance segment
+// of each triangle (§4.1: a multi-segment AAM models the inner mouth apart from the rest).
+
+#include "dv/aam/landmarkscheme.h"
+#include "dv/aam/warp.h"
+
+#include <vector>
+
+namespace dv::aam {
+
+enum class Segment { InnerMouth = 0, Face = 1 };
+
+struct Mesh
+{
+    std::vector<Triangle> triangles;
+    std::vector<Segment> segments; // per triangle
+};
+
+// Triangulates `meanShape` (any frame: image or reference) of `scheme`: the inner mouth as
+// a strip between the upper and lower inner lip, each lip as a band between its outer and
+// inner contour, and the skin between the outer lip and the jaw (closed over the top by
+// the line between the jaw's two ends) by merging the two rings by angle round the mouth.
+Mesh triangulate(const LandmarkScheme &scheme, const Shape2d &meanShape);
+
+} // namespace dv::aam

@@ -1,0 +1,803 @@
+#include "modeldata.h"
+
+#include "dv/aam/fitter.h"
+#include "dv/aam/pca.h"
+#include "dv/aam/procrustes.h"
+#include "dv/core/error.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+
+namespace dv::aam {
+
+// ---------------------------------------------------------------- options
+
+bool AamBuildOptions::isValid(std::string *error) const
+{
+    auto fail = [error](const char *why) {
+        if (error)
+            *error = why;
+        return false;
+    };
+    if (!(shapeVariance > 0 && shapeVariance <= 1) || !(appearanceVariance > 0 && appearanceVariance <= 1))
+        return fail("the variance fractions must be in (0, 1]");
+    if (combinedModes < 1 || combinedModes > 200)
+        return fail("the dimension of c must be between 1 and 200");
+    if (referenceWidth < 24 || referenceWidth > 1000)
+        return fail("the reference frame must be 24 to 1000 pixels wide");
+    if (levels < 1 || levels > 4)
+        return fail("the pyramid must have 1 to 4 levels");
+    return true;
+}
+
+std::string AamBuildOptions::describe() const
+{
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "%.0f%% shape, %.0f%% appearance, c %d-D, reference %d px, %d level%s",
+                  shapeVariance * 100, appearanceVariance * 100, combinedModes, referenceWidth, levels,
+                  levels == 1 ? "" : "s");
+    return buf;
+}
+
+// ---------------------------------------------------------------- helpers
+
+void normaliseTexture(Eigen::VectorXf &t)
+{
+    const float mean = t.mean();
+    t.array() -= mean;
+    const float sd = std::sqrt(t.squaredNorm() / float(std::max<Eigen::Index>(1, t.size())));
+    if (sd > 1e-6f)
+        t /= sd;
+}
+
+Shape2d AamModel::Data::toReference(const Shape2d &normalised, const Level &level) const
+{
+    Shape2d out;
+    out.reserve(normalised.size());
+    for (const Point2d &p : normalised)
+        out.push_back({level.scale * p.x + level.offset.x, level.scale * p.y + level.offset.y});
+    return out;
+}
+
+int AamModel::Data::pyramidLevelFor(double imageScale, const Level &level, int available)
+{
+    const double ratio = imageScale / std::max(1e-9, level.scale);
+    const int q = ratio <= 1.0 ? 0 : int(std::floor(std::log2(ratio) + 0.5));
+    return std::clamp(q, 0, std::max(0, available - 1));
+}
+
+namespace {
+
+std::vector<double> flatten(const Shape2d &s)
+{
+    std::vector<double> v;
+    v.reserve(2 * s.size());
+    for (const Point2d &p : s) {
+        v.push_back(p.x);
+        v.push_back(p.y);
+    }
+    return v;
+}
+
+Shape2d unflatten(const Eigen::VectorXd &v)
+{
+    Shape2d s(std::size_t(v.size() / 2));
+    for (std::size_t i = 0; i < s.size(); ++i)
+        s[i] = {v(Eigen::Index(2 * i)), v(Eigen::Index(2 * i + 1))};
+    return s;
+}
+
+Eigen::MatrixXd toMatrix(const std::vector<std::vector<double>> &cols, Eigen::Index rows)
+{
+    Eigen::MatrixXd m(rows, Eigen::Index(cols.size()));
+    for (std::size_t j = 0; j < cols.size(); ++j)
+        m.col(Eigen::Index(j)) = Eigen::Map<const Eigen::VectorXd>(cols[j].data(), rows);
+    return m;
+}
+
+} // namespace
+
+void AamModel::Data::derive()
+{
+    const Eigen::Index n2 = Eigen::Index(2 * points);
+    for (Level &L : levels) {
+        L.reference = toReference(mean, L);
+        // Warp basis: the similarity directions (s0, s0 turned, x, y), then the shape modes,
+        // in reference pixels, orthonormalised in that order (Matthews & Baker §4.2).
+        const Eigen::Index m = shapeModes.cols();
+        Eigen::MatrixXd b(n2, 4 + m);
+        for (int i = 0; i < points; ++i) {
+            const Point2d p = L.reference[std::size_t(i)];
+            b(2 * i, 0) = p.x;
+            b(2 * i + 1, 0) = p.y;
+            b(2 * i, 1) = -p.y;
+            b(2 * i + 1, 1) = p.x;
+            b(2 * i, 2) = 1;
+            b(2 * i + 1, 2) = 0;
+            b(2 * i, 3) = 0;
+            b(2 * i + 1, 3) = 1;
+        }
+        b.rightCols(m) = shapeModes * L.scale;
+        for (Eigen::Index j = 0; j < b.cols(); ++j) {
+            for (Eigen::Index k = 0; k < j; ++k)
+                b.col(j) -= b.col(k).dot(b.col(j)) * b.col(k);
+            const double norm = b.col(j).norm();
+            if (norm > 1e-12)
+                b.col(j) /= norm;
+        }
+        L.basis = b;
+
+        // Gradient of the mean texture over the reference frame.
+        const PiecewiseAffineWarp &w = L.warp;
+        const int np = w.pixelCount();
+        auto value = [&](int x, int y, float fallback) {
+            if (x < 0 || y < 0 || x >= w.width() || y >= w.height())
+                return fallback;
+            const int k = w.pixelAt(x, y);
+            return k >= 0 ? L.a0(k) : fallback;
+        };
+        Eigen::MatrixXf sd(np, b.cols());
+        for (int k = 0; k < np; ++k) {
+            const auto &px = w.pixels()[std::size_t(k)];
+            const float c = L.a0(k);
+            const float gx = 0.5f * (value(px.x + 1, px.y, c) - value(px.x - 1, px.y, c)) *
+                             ((w.pixelAt(std::min(px.x + 1, w.width() - 1), px.y) >= 0 && px.x > 0 &&
+                               w.pixelAt(px.x - 1, px.y) >= 0)
+                                  ? 1.0f
+                                  : 2.0f);
+            const float gy = 0.5f * (value(px.x, px.y + 1, c) - value(px.x, px.y - 1, c)) *
+                             ((w.pixelAt(px.x, std::min(px.y + 1, w.height() - 1)) >= 0 && px.y > 0 &&
+                               w.pixelAt(px.x, px.y - 1) >= 0)
+                                  ? 1.0f
+                                  : 2.0f);
+            const Triangle &t = w.triangles()[std::size_t(px.triangle)];
+            for (Eigen::Index j = 0; j < b.cols(); ++j) {
+                const double dx = px.alpha * b(2 * t[0], j) + px.beta * b(2 * t[1], j) + px.gamma * b(2 * t[2], j);
+                const double dy =
+                    px.alpha * b(2 * t[0] + 1, j) + px.beta * b(2 * t[1] + 1, j) + px.gamma * b(2 * t[2] + 1, j);
+                sd(k, j) = float(gx * dx + gy * dy);
+            }
+        }
+        // What is projected out: the appearance modes, and the mean texture and the
+        // constant, since normalised textures differ from the mean only up to gain and offset.
+        L.out = Eigen::MatrixXf(np, L.a.cols() + 2);
+        L.out.leftCols(L.a.cols()) = L.a;
+        L.out.col(L.a.cols()) = L.a0;
+        L.out.col(L.a.cols() + 1).setOnes();
+        for (Eigen::Index j = 0; j < L.out.cols(); ++j) {
+            for (Eigen::Index k = 0; k < j; ++k)
+                L.out.col(j) -= L.out.col(k).dot(L.out.col(j)) * L.out.col(k);
+            const float norm = L.out.col(j).norm();
+            if (norm > 1e-6f)
+                L.out.col(j) /= norm;
+            else
+                L.out.col(j).setZero();
+        }
+        // Project it out of the steepest-descent images, then R = H^-1 SDᵀ.
+        sd -= L.out * (L.out.transpose() * sd);
+        const Eigen::MatrixXd sdd = sd.cast<double>();
+        const Eigen::MatrixXd h = sdd.transpose() * sdd;
+        L.r = (h.ldlt().solve(sdd.transpose())).cast<float>();
+    }
+}
+
+// ---------------------------------------------------------------- build
+
+AamModel AamModel::build(const LandmarkScheme &scheme, const std::vector<TrainingFrame> &frames,
+                         const AamBuildOptions &options, const ProgressCallback &progress)
+{
+    std::string why;
+    if (!options.isValid(&why))
+        throw Error(why);
+    if (frames.size() < 3)
+        throw Error("an appearance model needs at least 3 annotated frames; there are " + std::to_string(frames.size()));
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+        if (int(frames[i].shape.size()) != scheme.pointCount())
+            throw Error("annotated frame " + std::to_string(i + 1) + " has " + std::to_string(frames[i].shape.size()) +
+                        " points; the scheme " + scheme.name() + " has " + std::to_string(scheme.pointCount()));
+        if (frames[i].image.isNull())
+            throw Error("annotated frame " + std::to_string(i + 1) + " has no image");
+    }
+    auto d = std::make_shared<Data>();
+    d->scheme = scheme.name();
+    d->options = options;
+    d->frames = int(frames.size());
+    d->points = scheme.pointCount();
+    reportProgress(progress, 0.02, "aligning shapes");
+
+    // Shape model (eq 1).
+    std::vector<Shape2d> shapes;
+    for (const TrainingFrame &f : frames)
+        shapes.push_back(f.shape);
+    const ProcrustesResult procrustes = generalizedProcrustes(shapes);
+    d->mean = procrustes.mean;
+    std::vector<std::vector<double>> shapeSamples;
+    for (const Shape2d &s : procrustes.aligned)
+        shapeSamples.push_back(flatten(s));
+    const Pca shapePca = computePca(shapeSamples, options.shapeVariance);
+    d->shapeModes = toMatrix(shapePca.modes, Eigen::Index(2 * d->points));
+    d->shapeVar = shapePca.variances;
+    d->shapeTotal = shapePca.totalVariance;
+    d->mesh = triangulate(scheme, d->mean);
+
+    // Reference frames, finest first.
+    double minX = 1e9, maxX = -1e9, minY = 1e9, maxY = -1e9;
+    for (const Point2d &p : d->mean) {
+        minX = std::min(minX, p.x);
+        maxX = std::max(maxX, p.x);
+        minY = std::min(minY, p.y);
+        maxY = std::max(maxY, p.y);
+    }
+    for (int l = 0; l < options.levels; ++l) {
+        Data::Level L;
+        L.pyramid = l;
+        const double width = options.referenceWidth / std::pow(2.0, l);
+        L.scale = width / (maxX - minX);
+        L.offset = {2.0 - L.scale * minX, 2.0 - L.scale * minY};
+        const int w = int(std::ceil(width + 4));
+        const int h = int(std::ceil((maxY - minY) * L.scale + 4));
+        L.warp = PiecewiseAffineWarp(d->toReference(d->mean, L), d->mesh.triangles, w, h);
+        for (const auto &px : L.warp.pixels())
+            L.segment.push_back(std::uint8_t(d->mesh.segments[std::size_t(px.triangle)]));
+        d->levels.push_back(std::move(L));
+    }
+
+    // Appearance (eq 2), per level and segment.
+    std::vector<std::vector<Eigen::VectorXf>> textures(d->levels.size());
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+        reportProgress(progress, 0.05 + 0.6 * double(i) / double(frames.size()), "sampling appearance");
+        const std::vector<GreyImage> pyramid = greyPyramid(frames[i].image);
+        const Similarity pose = alignSimilarity(d->mean, frames[i].shape);
+        const double imageScale = std::hypot(pose.a, pose.b);
+        for (std::size_t l = 0; l < d->levels.size(); ++l) {
+            const Data::Level &L = d->levels[l];
+            const int q = Data::pyramidLevelFor(imageScale, L, int(pyramid.size()));
+            const double f = std::pow(0.5, q);
+            Shape2d s = frames[i].shape;
+            for (Point2d &p : s) {
+                p.x *= f;
+                p.y *= f;
+            }
+            Eigen::VectorXf t(L.warp.pixelCount());
+            L.warp.warp(pyramid[std::size_t(q)], s, t.data());
+            normaliseTexture(t);
+            textures[l].push_back(std::move(t));
+        }
+    }
+    std::vector<std::vector<double>> innerParams(frames.size()), faceParams(frames.size());
+    for (std::size_t l = 0; l < d->levels.size(); ++l) {
+        reportProgress(progress, 0.7 + 0.1 * double(l) / double(d->levels.size()), "appearance models");
+        Data::Level &L = d->levels[l];
+        const int np = L.warp.pixelCount();
+        std::vector<Pca> segPca;
+        for (std::uint8_t seg : {std::uint8_t(0), std::uint8_t(1)}) {
+            std::vector<std::vector<double>> samples;
+            for (const Eigen::VectorXf &t : textures[l]) {
+                std::vector<double> v;
+                for (int k = 0; k < np; ++k)
+                    if (L.segment[std::size_t(k)] == seg)
+                        v.push_back(t(k));
+                samples.push_back(std::move(v));
+            }
+            if (samples.front().empty())
+                throw Error("the mean shape's inner mouth covers no pixel of the reference frame; annotate frames with "
+                            "the mouth open too");
+            segPca.push_back(computePca(samples, options.appearanceVariance));
+        }
+        L.n1 = segPca[0].modeCount();
+        L.n2 = segPca[1].modeCount();
+        L.a0 = Eigen::VectorXf(np);
+        L.a = Eigen::MatrixXf::Zero(np, L.n1 + L.n2);
+        int k0 = 0, k1 = 0;
+        for (int k = 0; k < np; ++k) {
+            if (L.segment[std::size_t(k)] == 0) {
+                L.a0(k) = float(segPca[0].mean[std::size_t(k0)]);
+                for (int m = 0; m < L.n1; ++m)
+                    L.a(k, m) = float(segPca[0].modes[std::size_t(m)][std::size_t(k0)]);
+                ++k0;
+            } else {
+                L.a0(k) = float(segPca[1].mean[std::size_t(k1)]);
+                for (int m = 0; m < L.n2; ++m)
+                    L.a(k, L.n1 + m) = float(segPca[1].modes[std::size_t(m)][std::size_t(k1)]);
+                ++k1;
+            }
+        }
+        if (l == 0) {
+            d->innerVar = segPca[0].variances;
+            d->faceVar = segPca[1].variances;
+            d->innerTotal = segPca[0].totalVariance;
+            d->faceTotal = segPca[1].totalVariance;
+            for (std::size_t i = 0; i < frames.size(); ++i) {
+                const Eigen::VectorXf e = textures[0][i] - L.a0;
+                const Eigen::VectorXf lambda = L.a.transpose() * e;
+                innerParams[i].assign(lambda.data(), lambda.data() + L.n1);
+                faceParams[i].assign(lambda.data() + L.n1, lambda.data() + L.n1 + L.n2);
+            }
+        }
+    }
+
+    // Combined model (eq 3) with the weights of eq 4.
+    reportProgress(progress, 0.85, "combined model");
+    auto sum = [](const std::vector<double> &v) {
+        double s = 0;
+        for (double x : v)
+            s += x;
+        return s;
+    };
+    const double varP = sum(d->shapeVar), varL1 = sum(d->innerVar), varL2 = sum(d->faceVar);
+    d->wp = varP > 0 ? std::sqrt(varL2 / varP) : 1.0;
+    d->wl = varL1 > 0 ? std::sqrt(varL2 / varL1) : 1.0;
+    std::vector<std::vector<double>> bs;
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+        std::vector<double> b;
+        for (double p : shapePca.project(shapeSamples[i]))
+            b.push_back(d->wp * p);
+        for (double l1 : innerParams[i])
+            b.push_back(d->wl * l1);
+        for (double l2 : faceParams[i])
+            b.push_back(l2);
+        bs.push_back(std::move(b));
+    }
+    const Pca combined = computePca(bs, 1.0, options.combinedModes);
+    d->bMean = Eigen::Map<const Eigen::VectorXd>(combined.mean.data(), Eigen::Index(combined.mean.size()));
+    d->q = toMatrix(combined.modes, Eigen::Index(combined.mean.size()));
+    d->combinedVar = combined.variances;
+    d->combinedTotal = combined.totalVariance;
+
+    reportProgress(progress, 0.9, "steepest-descent images");
+    d->derive();
+
+    // The residual a good fit has: the training frames' own, evaluated in place.
+    AamModel model;
+    model.d = d;
+    std::vector<double> residuals;
+    for (const TrainingFrame &f : frames)
+        residuals.push_back(evaluate(model, greyPyramid(f.image), f.shape).residual);
+    std::sort(residuals.begin(), residuals.end());
+    const double median = residuals[residuals.size() / 2];
+    d->residualThreshold = std::max(3.0 * median, residuals.back() * 1.5);
+    reportProgress(progress, 1.0, "done");
+    return model;
+}
+
+// ---------------------------------------------------------------- accessors
+
+const AamBuildOptions &AamModel::options() const { return d->options; }
+const std::string &AamModel::schemeName() const { return d->scheme; }
+int AamModel::pointCount() const { return d->points; }
+int AamModel::trainingFrames() const { return d->frames; }
+const Mesh &AamModel::mesh() const { return d->mesh; }
+int AamModel::shapeModes() const { return int(d->shapeModes.cols()); }
+int AamModel::innerModes() const { return d->levels.front().n1; }
+int AamModel::faceModes() const { return d->levels.front().n2; }
+int AamModel::combinedModes() const { return int(d->q.cols()); }
+const std::vector<double> &AamModel::shapeVariances() const { return d->shapeVar; }
+const std::vector<double> &AamModel::innerVariances() const { return d->innerVar; }
+const std::vector<double> &AamModel::faceVariances() const { return d->faceVar; }
+const std::vector<double> &AamModel::combinedVariances() const { return d->combinedVar; }
+double AamModel::shapeTotalVariance() const { return d->shapeTotal; }
+double AamModel::innerTotalVariance() const { return d->innerTotal; }
+double AamModel::faceTotalVariance() const { return d->faceTotal; }
+double AamModel::combinedTotalVariance() const { return d->combinedTotal; }
+double AamModel::shapeWeight() const { return d->wp; }
+double AamModel::appearanceWeight() const { return d->wl; }
+int AamModel::referenceWidth() const { return d->levels.front().warp.width(); }
+int AamModel::referenceHeight() const { return d->levels.front().warp.height(); }
+const Shape2d &AamModel::referenceShape() const { return d->levels.front().reference; }
+const Shape2d &AamModel::meanShape() const { return d->mean; }
+
+int AamModel::referencePixels(int segment) const
+{
+    const auto &seg = d->levels.front().segment;
+    if (segment < 0)
+        return int(seg.size());
+    return int(std::count(seg.begin(), seg.end(), std::uint8_t(segment)));
+}
+
+Shape2d AamModel::shapeInstance(const std::vector<double> &p, const Similarity &pose) const
+{
+    Eigen::VectorXd x = Eigen::Map<const Eigen::VectorXd>(flatten(d->mean).data(), 2 * d->points);
+    for (std::size_t m = 0; m < std::min<std::size_t>(p.size(), std::size_t(d->shapeModes.cols())); ++m)
+        x += p[m] * d->shapeModes.col(Eigen::Index(m));
+    return pose.apply(unflatten(x));
+}
+
+std::vector<double> AamModel::shapeParams(const Shape2d &imageShape, Similarity *pose) const
+{
+    const Similarity toModel = alignSimilarity(imageShape, d->mean);
+    const Shape2d aligned = toModel.apply(imageShape);
+    const std::vector<double> v = flatten(aligned);
+    const std::vector<double> m = flatten(d->mean);
+    Eigen::VectorXd diff(2 * d->points);
+    for (Eigen::Index i = 0; i < diff.size(); ++i)
+        diff(i) = v[std::size_t(i)] - m[std::size_t(i)];
+    const Eigen::VectorXd p = d->shapeModes.transpose() * diff;
+    if (pose)
+        *pose = toModel.inverse();
+    return {p.data(), p.data() + p.size()};
+}
+
+std::vector<double> AamModel::combine(const ModelParams &params) const
+{
+    Eigen::VectorXd b(d->bMean.size());
+    Eigen::Index k = 0;
+    for (int i = 0; i < shapeModes(); ++i)
+        b(k++) = d->wp * (i < int(params.shape.size()) ? params.shape[std::size_t(i)] : 0.0);
+    for (int i = 0; i < innerModes(); ++i)
+        b(k++) = d->wl * (i < int(params.inner.size()) ? params.inner[std::size_t(i)] : 0.0);
+    for (int i = 0; i < faceModes(); ++i)
+        b(k++) = i < int(params.face.size()) ? params.face[std::size_t(i)] : 0.0;
+    const Eigen::VectorXd c = d->q.transpose() * (b - d->bMean);
+    return {c.data(), c.data() + c.size()};
+}
+
+ModelParams AamModel::split(const std::vector<double> &c) const
+{
+    Eigen::VectorXd cv = Eigen::VectorXd::Zero(d->q.cols());
+    for (Eigen::Index i = 0; i < std::min<Eigen::Index>(cv.size(), Eigen::Index(c.size())); ++i)
+        cv(i) = c[std::size_t(i)];
+    const Eigen::VectorXd b = d->bMean + d->q * cv;
+    ModelParams p;
+    Eigen::Index k = 0;
+    for (int i = 0; i < shapeModes(); ++i)
+        p.shape.push_back(b(k++) / d->wp);
+    for (int i = 0; i < innerModes(); ++i)
+        p.inner.push_back(b(k++) / d->wl);
+    for (int i = 0; i < faceModes(); ++i)
+        p.face.push_back(b(k++));
+    p.combined = c;
+    return p;
+}
+
+Image AamModel::render(const ModelParams &params, int width, int height) const
+{
+    const Data::Level &L = d->levels.front();
+    // Placed so that the mean shape's mesh fills the frame.
+    const double sx = (width - 8.0) / double(L.warp.width() - 4), sy = (height - 8.0) / double(L.warp.height() - 4);
+    const double k = std::min(sx, sy);
+    Similarity pose;
+    pose.a = k * L.scale;
+    const double ox = (width - k * (L.warp.width() - 4)) / 2.0, oy = (height - k * (L.warp.height() - 4)) / 2.0;
+    pose.tx = ox + k * (L.offset.x - 2.0);
+    pose.ty = oy + k * (L.offset.y - 2.0);
+    return synthesize(params, pose, width, height, 40);
+}
+
+Image AamModel::synthesize(const ModelParams &params, const Similarity &pose, int width, int height,
+                           std::uint8_t background) const
+{
+    const Data::Level &L = d->levels.front();
+    // The instance's texture in the reference frame.
+    Eigen::VectorXf t = L.a0;
+    for (int m = 0; m < L.n1 && m < int(params.inner.size()); ++m)
+        t += float(params.inner[std::size_t(m)]) * L.a.col(m);
+    for (int m = 0; m < L.n2 && m < int(params.face.size()); ++m)
+        t += float(params.face[std::size_t(m)]) * L.a.col(L.n1 + m);
+    const Shape2d shape = shapeInstance(params.shape, pose);
+    // Grey levels round mid grey, scaled so that no texel clips.
+    const double gain = std::min(40.0, 120.0 / std::max(1e-6f, t.cwiseAbs().maxCoeff()));
+    Image out;
+    out.width = width;
+    out.height = height;
+    out.channels = 3;
+    out.pixels.assign(std::size_t(width) * std::size_t(height) * 3, background);
+    // Inverse mapping per triangle: each output pixel inside the instance's triangle takes
+    // the texture at the same barycentric position in the reference triangle (bilinear
+    // between mesh pixels).
+    auto texel = [&](double rx, double ry) {
+        const int x0 = int(std::floor(rx)), y0 = int(std::floor(ry));
+        const double fx = rx - x0, fy = ry - y0;
+        double sum = 0, weight = 0;
+        for (int dy = 0; dy <= 1; ++dy) {
+            for (int dx = 0; dx <= 1; ++dx) {
+                const int x = x0 + dx, y = y0 + dy;
+                if (x < 0 || y < 0 || x >= L.warp.width() || y >= L.warp.height())
+                    continue;
+                const int idx = L.warp.pixelAt(x, y);
+                if (idx < 0)
+                    continue;
+                const double w = (dx ? fx : 1 - fx) * (dy ? fy : 1 - fy);
+                sum += w * double(t(idx));
+                weight += w;
+            }
+        }
+        if (weight > 1e-9)
+            return sum / weight;
+        // Outside the mesh (the rim): the nearest mesh pixel within a few pixels.
+        for (int r = 1; r <= 4; ++r)
+            for (int dy = -r; dy <= r; ++dy)
+                for (int dx = -r; dx <= r; ++dx) {
+                    const int x = int(std::lround(rx)) + dx, y = int(std::lround(ry)) + dy;
+                    if (x >= 0 && y >= 0 && x < L.warp.width() && y < L.warp.height() && L.warp.pixelAt(x, y) >= 0)
+                        return double(t(L.warp.pixelAt(x, y)));
+                }
+        return 0.0;
+    };
+    // Two passes: pixels inside the mesh first, then a rim of two pixels round it with the
+    // texture carried on from the nearest triangle, so that sampling the image between
+    // pixels at the mesh's edge finds texture, not background.
+    std::vector<std::uint8_t> written(std::size_t(width) * std::size_t(height), 0);
+    for (const double slack : {0.0, 2.5}) {
+        for (const Triangle &tri : d->mesh.triangles) {
+            const Point2d a = shape[std::size_t(tri[0])], b = shape[std::size_t(tri[1])], c = shape[std::size_t(tri[2])];
+            const Point2d ra = L.reference[std::size_t(tri[0])], rb = L.reference[std::size_t(tri[1])],
+                          rc = L.reference[std::size_t(tri[2])];
+            const double det = (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
+            if (std::abs(det) < 1e-9)
+                continue;
+            const int x0 = std::max(0, int(std::floor(std::min({a.x, b.x, c.x}) - slack)));
+            const int x1 = std::min(width - 1, int(std::ceil(std::max({a.x, b.x, c.x}) + slack)));
+            const int y0 = std::max(0, int(std::floor(std::min({a.y, b.y, c.y}) - slack)));
+            const int y1 = std::min(height - 1, int(std::ceil(std::max({a.y, b.y, c.y}) + slack)));
+            // Barycentric slack equivalent to `slack` pixels for this triangle's size.
+            const double size = std::max({std::hypot(b.x - a.x, b.y - a.y), std::hypot(c.x - b.x, c.y - b.y),
+                                          std::hypot(a.x - c.x, a.y - c.y), 1.0});
+            const double tolerance = slack > 0 ? 2.0 * slack / size : 1e-9;
+            for (int y = y0; y <= y1; ++y) {
+                for (int x = x0; x <= x1; ++x) {
+                    std::uint8_t &done = written[std::size_t(y) * std::size_t(width) + std::size_t(x)];
+                    if (done)
+                        continue;
+                    double beta = ((x - a.x) * (c.y - a.y) - (c.x - a.x) * (y - a.y)) / det;
+                    double gamma = ((b.x - a.x) * (y - a.y) - (x - a.x) * (b.y - a.y)) / det;
+                    double alpha = 1 - beta - gamma;
+                    if (alpha < -tolerance || beta < -tolerance || gamma < -tolerance)
+                        continue;
+                    const double v =
+                        texel(alpha * ra.x + beta * rb.x + gamma * rc.x, alpha * ra.y + beta * rb.y + gamma * rc.y);
+                    const auto g = std::uint8_t(std::clamp(128.0 + gain * v, 0.0, 255.0));
+                    std::uint8_t *dst = out.row(y) + 3 * x;
+                    dst[0] = dst[1] = dst[2] = g;
+                    done = 1;
+                }
+            }
+        }
+    }
+    return out;
+}
+
+std::string AamModel::summary() const
+{
+    auto pct = [](const std::vector<double> &v, double total) {
+        double s = 0;
+        for (double x : v)
+            s += x;
+        return total > 0 ? 100.0 * s / total : 100.0;
+    };
+    char buf[400];
+    std::snprintf(buf, sizeof buf,
+                  "%d shape modes (%.1f%% of the shape variance), %d + %d appearance modes (inner mouth %.1f%%, "
+                  "face %.1f%%), c %d-D, reference frame %dx%d with %d pixels, from %d annotated frames",
+                  shapeModes(), pct(d->shapeVar, d->shapeTotal), innerModes(), faceModes(),
+                  pct(d->innerVar, d->innerTotal), pct(d->faceVar, d->faceTotal), combinedModes(), referenceWidth(),
+                  referenceHeight(), referencePixels(), d->frames);
+    return buf;
+}
+
+// ---------------------------------------------------------------- serialisation
+
+namespace {
+
+constexpr char kMagic[8] = {'D', 'V', 'A', 'A', 'M', '0', '0', '1'};
+
+class Writer
+{
+public:
+    void raw(const void *p, std::size_t n) { out.append(static_cast<const char *>(p), n); }
+    void i32(std::int32_t v) { raw(&v, sizeof v); }
+    void f64(double v) { raw(&v, sizeof v); }
+    void str(const std::string &s)
+    {
+        i32(std::int32_t(s.size()));
+        raw(s.data(), s.size());
+    }
+    void doubles(const std::vector<double> &v)
+    {
+        i32(std::int32_t(v.size()));
+        raw(v.data(), v.size() * sizeof(double));
+    }
+    void matrix(const Eigen::MatrixXd &m)
+    {
+        i32(std::int32_t(m.rows()));
+        i32(std::int32_t(m.cols()));
+        raw(m.data(), std::size_t(m.size()) * sizeof(double));
+    }
+    void matrixf(const Eigen::MatrixXf &m)
+    {
+        i32(std::int32_t(m.rows()));
+        i32(std::int32_t(m.cols()));
+        raw(m.data(), std::size_t(m.size()) * sizeof(float));
+    }
+    std::string out;
+};
+
+class Reader
+{
+public:
+    explicit Reader(std::string_view b)
+        : bytes(b)
+    {
+    }
+    void raw(void *p, std::size_t n)
+    {
+        if (pos + n > bytes.size())
+            throw Error("the stored appearance model is truncated");
+        std::memcpy(p, bytes.data() + pos, n);
+        pos += n;
+    }
+    std::int32_t i32()
+    {
+        std::int32_t v;
+        raw(&v, sizeof v);
+        if (v < 0 || v > (1 << 28))
+            throw Error("the stored appearance model is damaged");
+        return v;
+    }
+    double f64()
+    {
+        double v;
+        raw(&v, sizeof v);
+        return v;
+    }
+    std::string str()
+    {
+        std::string s(static_cast<std::size_t>(i32()), 0);
+        raw(s.data(), s.size());
+        return s;
+    }
+    std::vector<double> doubles()
+    {
+        std::vector<double> v(static_cast<std::size_t>(i32()));
+        raw(v.data(), v.size() * sizeof(double));
+        return v;
+    }
+    Eigen::MatrixXd matrix()
+    {
+        const int r = i32(), c = i32();
+        Eigen::MatrixXd m(r, c);
+        raw(m.data(), std::size_t(m.size()) * sizeof(double));
+        return m;
+    }
+    Eigen::MatrixXf matrixf()
+    {
+        const int r = i32(), c = i32();
+        Eigen::MatrixXf m(r, c);
+        raw(m.data(), std::size_t(m.size()) * sizeof(float));
+        return m;
+    }
+    std::string_view bytes;
+    std::size_t pos = 0;
+};
+
+} // namespace
+
+std::string AamModel::serialize() const
+{
+    Writer w;
+    w.raw(kMagic, sizeof kMagic);
+    w.str(d->scheme);
+    w.f64(d->options.shapeVariance);
+    w.f64(d->options.appearanceVariance);
+    w.i32(d->options.combinedModes);
+    w.i32(d->options.referenceWidth);
+    w.i32(d->options.levels);
+    w.i32(d->frames);
+    w.i32(d->points);
+    w.i32(std::int32_t(d->mesh.triangles.size()));
+    for (std::size_t t = 0; t < d->mesh.triangles.size(); ++t) {
+        for (int v : d->mesh.triangles[t])
+            w.i32(v);
+        w.i32(int(d->mesh.segments[t]));
+    }
+    std::vector<double> mean;
+    for (const Point2d &p : d->mean) {
+        mean.push_back(p.x);
+        mean.push_back(p.y);
+    }
+    w.doubles(mean);
+    w.matrix(d->shapeModes);
+    w.doubles(d->shapeVar);
+    w.f64(d->shapeTotal);
+    w.doubles(d->innerVar);
+    w.doubles(d->faceVar);
+    w.f64(d->innerTotal);
+    w.f64(d->faceTotal);
+    w.f64(d->wp);
+    w.f64(d->wl);
+    w.matrix(d->bMean);
+    w.matrix(d->q);
+    w.doubles(d->combinedVar);
+    w.f64(d->combinedTotal);
+    w.f64(d->residualThreshold);
+    w.i32(std::int32_t(d->levels.size()));
+    for (const Data::Level &L : d->levels) {
+        w.f64(L.scale);
+        w.f64(L.offset.x);
+        w.f64(L.offset.y);
+        w.i32(L.pyramid);
+        w.i32(L.warp.width());
+        w.i32(L.warp.height());
+        w.i32(L.n1);
+        w.i32(L.n2);
+        w.matrixf(L.a0);
+        w.matrixf(L.a);
+    }
+    return w.out;
+}
+
+AamModel AamModel::deserialize(std::string_view bytes)
+{
+    Reader r(bytes);
+    char magic[8];
+    r.raw(magic, sizeof magic);
+    if (std::memcmp(magic, kMagic, 5) != 0)
+        throw Error("not a DV Studio appearance model");
+    if (std::memcmp(magic, kMagic, sizeof kMagic) != 0)
+        throw Error("the appearance model was stored by another version of DV Studio; build it again");
+    auto d = std::make_shared<Data>();
+    d->scheme = r.str();
+    d->options.shapeVariance = r.f64();
+    d->options.appearanceVariance = r.f64();
+    d->options.combinedModes = r.i32();
+    d->options.referenceWidth = r.i32();
+    d->options.levels = r.i32();
+    d->frames = r.i32();
+    d->points = r.i32();
+    const int triangles = r.i32();
+    for (int t = 0; t < triangles; ++t) {
+        Triangle tri;
+        for (int &v : tri) {
+            v = r.i32();
+            if (v >= d->points)
+                throw Error("the stored appearance model is damaged");
+        }
+        d->mesh.triangles.push_back(tri);
+        d->mesh.segments.push_back(Segment(r.i32()));
+    }
+    const std::vector<double> mean = r.doubles();
+    for (std::size_t i = 0; i + 1 < mean.size(); i += 2)
+        d->mean.push_back({mean[i], mean[i + 1]});
+    d->shapeModes = r.matrix();
+    d->shapeVar = r.doubles();
+    d->shapeTotal = r.f64();
+    d->innerVar = r.doubles();
+    d->faceVar = r.doubles();
+    d->innerTotal = r.f64();
+    d->faceTotal = r.f64();
+    d->wp = r.f64();
+    d->wl = r.f64();
+    d->bMean = r.matrix();
+    d->q = r.matrix();
+    d->combinedVar = r.doubles();
+    d->combinedTotal = r.f64();
+    d->residualThreshold = r.f64();
+    const int levels = r.i32();
+    for (int l = 0; l < levels; ++l) {
+        Data::Level L;
+        L.scale = r.f64();
+        L.offset.x = r.f64();
+        L.offset.y = r.f64();
+        L.pyramid = r.i32();
+        const int w = r.i32(), h = r.i32();
+        L.n1 = r.i32();
+        L.n2 = r.i32();
+        L.a0 = r.matrixf();
+        L.a = r.matrixf();
+        L.warp = PiecewiseAffineWarp(d->toReference(d->mean, L), d->mesh.triangles, w, h);
+        for (const auto &px : L.warp.pixels())
+            L.segment.push_back(std::uint8_t(d->mesh.segments[std::size_t(px.triangle)]));
+        if (L.a0.size() != L.warp.pixelCount())
+            throw Error("the stored appearance model is damaged");
+        d->levels.push_back(std::move(L));
+    }
+    if (d->levels.empty() || int(d->mean.size()) != d->points)
+        throw Error("the stored appearance model is damaged");
+    d->derive();
+    AamModel m;
+    m.d = d;
+    return m;
+}
+
+} // namespace dv::aam

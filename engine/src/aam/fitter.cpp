@@ -1,0 +1,195 @@
+#include "dv/aam/fitter.h"
+
+#include "dv/aam/procrustes.h"
+#include "dv/core/error.h"
+#include "modeldata.h"
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace dv::aam {
+
+std::vector<GreyImage> greyPyramid(const Image &image, int levels)
+{
+    std::vector<GreyImage> out;
+    out.push_back(toGrey(image));
+    cv::Mat current(out[0].height, out[0].width, CV_32F, out[0].pixels.data());
+    for (int l = 1; l < levels && std::min(current.cols, current.rows) >= 48; ++l) {
+        cv::Mat next;
+        cv::pyrDown(current, next);
+        GreyImage g;
+        g.width = next.cols;
+        g.height = next.rows;
+        g.pixels.assign(next.ptr<float>(0), next.ptr<float>(0) + std::size_t(next.total()));
+        out.push_back(std::move(g));
+        current = cv::Mat(out.back().height, out.back().width, CV_32F, out.back().pixels.data());
+    }
+    return out;
+}
+
+namespace {
+
+using Data = AamModel::Data;
+
+Shape2d scaled(const Shape2d &s, double f)
+{
+    Shape2d out = s;
+    for (Point2d &p : out) {
+        p.x *= f;
+        p.y *= f;
+    }
+    return out;
+}
+
+// Keeps a shape plausible: its shape parameters within `limit` standard deviations.
+Shape2d constrain(const Data &d, const Shape2d &shape, double limit, Similarity *poseOut, std::vector<double> *pOut)
+{
+    const Similarity toModel = alignSimilarity(shape, d.mean);
+    const Shape2d aligned = toModel.apply(shape);
+    const Eigen::Index n = Eigen::Index(2 * d.points);
+    Eigen::VectorXd diff(n), mean(n);
+    for (int i = 0; i < d.points; ++i) {
+        diff(2 * i) = aligned[std::size_t(i)].x - d.mean[std::size_t(i)].x;
+        diff(2 * i + 1) = aligned[std::size_t(i)].y - d.mean[std::size_t(i)].y;
+        mean(2 * i) = d.mean[std::size_t(i)].x;
+        mean(2 * i + 1) = d.mean[std::size_t(i)].y;
+    }
+    Eigen::VectorXd p = d.shapeModes.transpose() * diff;
+    for (Eigen::Index m = 0; m < p.size(); ++m) {
+        const double sd = std::sqrt(d.shapeVar[std::size_t(m)]);
+        p(m) = std::clamp(p(m), -limit * sd, limit * sd);
+    }
+    const Eigen::VectorXd x = mean + d.shapeModes * p;
+    const Similarity pose = toModel.inverse();
+    Shape2d out(static_cast<std::size_t>(d.points));
+    for (int i = 0; i < d.points; ++i)
+        out[std::size_t(i)] = pose.apply(Point2d{x(2 * i), x(2 * i + 1)});
+    if (poseOut)
+        *poseOut = pose;
+    if (pOut)
+        pOut->assign(p.data(), p.data() + p.size());
+    return out;
+}
+
+// Texture of the image under `shape` (full-resolution image pixels), normalised, sampled
+// from the pyramid level that matches the reference frame's scale.
+Eigen::VectorXf texture(const Data::Level &L, const std::vector<GreyImage> &pyramid, const Shape2d &shape)
+{
+    const Similarity pose = alignSimilarity(L.reference, shape);
+    const int q = Data::pyramidLevelFor(std::hypot(pose.a, pose.b) * L.scale, L, int(pyramid.size()));
+    Eigen::VectorXf t(L.warp.pixelCount());
+    L.warp.warp(pyramid[std::size_t(q)], scaled(shape, std::pow(0.5, q)), t.data());
+    normaliseTexture(t);
+    return t;
+}
+
+void finish(const AamModel &model, const std::vector<GreyImage> &pyramid, FitResult &r)
+{
+    const Data &d = model.data();
+    const Data::Level &L = d.levels.front();
+    const Eigen::VectorXf e = texture(L, pyramid, r.shape) - L.a0;
+    const Eigen::VectorXf lambda = L.a.transpose() * e;
+    const Eigen::VectorXf residual = e - L.out * (L.out.transpose() * e);
+    r.residual = std::sqrt(double(residual.squaredNorm()) / double(std::max<Eigen::Index>(1, residual.size())));
+    r.params.inner.assign(lambda.data(), lambda.data() + L.n1);
+    r.params.face.assign(lambda.data() + L.n1, lambda.data() + L.n1 + L.n2);
+    r.params.shape = model.shapeParams(r.shape, &r.pose);
+    r.params.combined = model.combine(r.params);
+}
+
+} // namespace
+
+FitResult evaluate(const AamModel &model, const std::vector<GreyImage> &pyramid, const Shape2d &shape)
+{
+    FitResult r;
+    r.shape = shape;
+    r.converged = true;
+    finish(model, pyramid, r);
+    return r;
+}
+
+FitResult fit(const AamModel &model, const std::vector<GreyImage> &pyramid, const Shape2d &start,
+              const FitOptions &options)
+{
+    const Data &d = model.data();
+    if (int(start.size()) != d.points)
+        throw Error("the starting shape has " + std::to_string(start.size()) + " points; the model has " +
+                    std::to_string(d.points));
+    if (pyramid.empty())
+        throw Error("no image to fit");
+    FitResult r;
+    Shape2d shape = constrain(d, start, options.shapeLimit, nullptr, nullptr);
+    const int points = d.points;
+    // Triangles each vertex belongs to, for composing warps.
+    std::vector<std::vector<int>> vertexTriangles(static_cast<std::size_t>(points));
+    for (int t = 0; t < int(d.mesh.triangles.size()); ++t)
+        for (int v : d.mesh.triangles[std::size_t(t)])
+            vertexTriangles[std::size_t(v)].push_back(t);
+
+    bool converged = false;
+    for (int level = int(d.levels.size()) - 1; level >= 0; --level) {
+        const Data::Level &L = d.levels[std::size_t(level)];
+        // Sample the pyramid level that matches this reference frame's scale; the shape
+        // is kept in that level's pixels while iterating.
+        const Similarity size = alignSimilarity(L.reference, shape);
+        const int q = Data::pyramidLevelFor(std::hypot(size.a, size.b) * L.scale, L, int(pyramid.size()));
+        const GreyImage &image = pyramid[std::size_t(q)];
+        const double f = std::pow(0.5, q);
+        Shape2d s = scaled(shape, f);
+        const Shape2d &ref = L.reference;
+        converged = false;
+        for (int it = 0; it < options.iterations; ++it) {
+            ++r.iterations;
+            Eigen::VectorXf sampled(L.warp.pixelCount());
+            L.warp.warp(image, s, sampled.data());
+            normaliseTexture(sampled);
+            const Eigen::VectorXf e = sampled - L.a0;
+            const Eigen::VectorXd dq = (L.r * e).cast<double>();
+            const Eigen::VectorXd ds = L.basis * dq;
+            // Inverse compositional update: the reference vertices moved by -Δ, carried into
+            // the image by the current warp (the affine map of each triangle), averaged over
+            // the triangles a vertex belongs to (Matthews & Baker §4.1.3).
+            Shape2d next(static_cast<std::size_t>(points));
+            for (int v = 0; v < points; ++v) {
+                const Point2d target{ref[std::size_t(v)].x - ds(2 * v), ref[std::size_t(v)].y - ds(2 * v + 1)};
+                double sx = 0, sy = 0;
+                int count = 0;
+                for (int t : vertexTriangles[std::size_t(v)]) {
+                    const Triangle &tri = d.mesh.triangles[std::size_t(t)];
+                    const Point2d a = ref[std::size_t(tri[0])], b = ref[std::size_t(tri[1])], c = ref[std::size_t(tri[2])];
+                    const double det = (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
+                    if (std::abs(det) < 1e-9)
+                        continue;
+                    const double beta = ((target.x - a.x) * (c.y - a.y) - (c.x - a.x) * (target.y - a.y)) / det;
+                    const double gamma = ((b.x - a.x) * (target.y - a.y) - (target.x - a.x) * (b.y - a.y)) / det;
+                    const double alpha = 1 - beta - gamma;
+                    const Point2d A = s[std::size_t(tri[0])], B = s[std::size_t(tri[1])], C = s[std::size_t(tri[2])];
+                    sx += alpha * A.x + beta * B.x + gamma * C.x;
+                    sy += alpha * A.y + beta * B.y + gamma * C.y;
+                    ++count;
+                }
+                next[std::size_t(v)] = count ? Point2d{sx / count, sy / count} : s[std::size_t(v)];
+            }
+            next = constrain(d, next, options.shapeLimit, nullptr, nullptr);
+            double moved = 0;
+            for (int v = 0; v < points; ++v)
+                moved = std::max(moved, std::hypot(next[std::size_t(v)].x - s[std::size_t(v)].x,
+                                                   next[std::size_t(v)].y - s[std::size_t(v)].y));
+            s = std::move(next);
+            if (moved < options.tolerance) {
+                converged = true;
+                break;
+            }
+        }
+        shape = scaled(s, 1.0 / f);
+    }
+    r.shape = shape;
+    r.converged = converged;
+    finish(model, pyramid, r);
+    return r;
+}
+
+} // namespace dv::aam

@@ -1,0 +1,248 @@
+#include "dv/aam/tracker.h"
+
+#include "dv/core/error.h"
+#include "dv/media/video.h"
+#include "modeldata.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <mutex>
+#include <thread>
+
+namespace dv::aam {
+
+bool TrackOptions::isValid(std::string *error) const
+{
+    if (!(residualFactor > 0) || !(shapeSigma > 0) || !(maxJump > 0) || fit.iterations < 1 || threads < 0) {
+        if (error)
+            *error = "the tracking options must be positive";
+        return false;
+    }
+    return true;
+}
+
+std::string TrackSummary::briefReport() const
+{
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "%d frames tracked, %d flagged, %d re-initialised, mean residual %.3f, %.1f frames/s",
+                  frames, flagged, reinitialised, meanResidual, seconds > 0 ? frames / seconds : 0.0);
+    return buf;
+}
+
+namespace {
+
+double mouthWidth(const Shape2d &s)
+{
+    // Outer lip corners of the lips-and-jaw scheme; for other schemes, the shape's extent.
+    if (s.size() == 34)
+        return std::hypot(s[20].x - s[14].x, s[20].y - s[14].y);
+    double lo = 1e18, hi = -1e18;
+    for (const Point2d &p : s) {
+        lo = std::min(lo, p.x);
+        hi = std::max(hi, p.x);
+    }
+    return hi - lo;
+}
+
+double meanMotion(const Shape2d &a, const Shape2d &b)
+{
+    double sum = 0;
+    for (std::size_t i = 0; i < a.size(); ++i)
+        sum += std::hypot(a[i].x - b[i].x, a[i].y - b[i].y);
+    return sum / double(std::max<std::size_t>(1, a.size()));
+}
+
+class Tracker
+{
+public:
+    Tracker(const AamModel &model, const TrackInput &input, const TrackOptions &options)
+        : mModel(model)
+        , mInput(input)
+        , mOptions(options)
+    {
+    }
+
+    bool failed(const FitResult &r, const Shape2d *previous) const
+    {
+        if (r.residual > mModel.data().residualThreshold * mOptions.residualFactor)
+            return true;
+        const auto &var = mModel.shapeVariances();
+        for (std::size_t i = 0; i < r.params.shape.size() && i < var.size(); ++i)
+            if (std::abs(r.params.shape[i]) > mOptions.shapeSigma * std::sqrt(var[i]))
+                return true;
+        if (previous && meanMotion(r.shape, *previous) > mOptions.maxJump * mouthWidth(*previous))
+            return true;
+        return false;
+    }
+
+    TrackedFrame step(const std::vector<GreyImage> &pyramid, std::int64_t frame, const Shape2d &previous)
+    {
+        TrackedFrame out;
+        const auto annotated = mInput.annotations.find(frame);
+        if (annotated != mInput.annotations.end()) {
+            const FitResult r = evaluate(mModel, pyramid, annotated->second);
+            out.shape = annotated->second;
+            out.c = r.params.combined;
+            out.residual = r.residual;
+            out.annotated = true;
+            return out;
+        }
+        FitResult best = fit(mModel, pyramid, previous, mOptions.fit);
+        bool bad = failed(best, &previous);
+        bool reinitialised = false;
+        if (bad) {
+            // Re-initialise from the nearest annotation, or the starting shape.
+            const Shape2d *restart = &mInput.fallbackStart;
+            std::int64_t nearest = -1;
+            for (const auto &[f, shape] : mInput.annotations) {
+                if (nearest < 0 || std::llabs(f - frame) < std::llabs(nearest - frame)) {
+                    nearest = f;
+                    restart = &shape;
+                }
+            }
+            if (!restart->empty()) {
+                const FitResult again = fit(mModel, pyramid, *restart, mOptions.fit);
+                reinitialised = true;
+                if (again.residual < best.residual) {
+                    best = again;
+                    bad = failed(best, nullptr);
+                }
+            }
+        }
+        out.shape = best.shape;
+        out.c = best.params.combined;
+        out.residual = best.residual;
+        out.flagged = bad;
+        out.reinitialised = reinitialised;
+        out.iterations = best.iterations;
+        return out;
+    }
+
+    std::vector<TrackedFrame> run(const ProgressCallback &progress)
+    {
+        VideoReader video(mInput.video);
+        const std::int64_t n = video.info().frameCount;
+        std::vector<TrackedFrame> frames(static_cast<std::size_t>(n));
+        // Start at the annotated frame nearest the start of the utterance.
+        std::int64_t start = 0;
+        Shape2d shape = mInput.fallbackStart;
+        if (!mInput.annotations.empty()) {
+            start = std::clamp<std::int64_t>(mInput.annotations.begin()->first, 0, n - 1);
+            shape = mInput.annotations.begin()->second;
+        }
+        if (shape.empty())
+            throw Error(mInput.video.string(), 0, "has no annotated frame and no starting shape to track from");
+        const Shape2d startShape = shape;
+        std::int64_t done = 0;
+        for (std::int64_t k = start; k < n; ++k) {
+            reportProgress(progress, double(done++) / double(n), "tracking");
+            frames[std::size_t(k)] = step(greyPyramid(video.frame(k)), k, shape);
+            shape = frames[std::size_t(k)].shape;
+        }
+        shape = startShape;
+        for (std::int64_t k = start - 1; k >= 0; --k) {
+            reportProgress(progress, double(done++) / double(n), "tracking");
+            frames[std::size_t(k)] = step(greyPyramid(video.frame(k)), k, shape);
+            shape = frames[std::size_t(k)].shape;
+        }
+        return frames;
+    }
+
+private:
+    const AamModel &mModel;
+    const TrackInput &mInput;
+    const TrackOptions &mOptions;
+};
+
+void summarise(const std::vector<std::vector<TrackedFrame>> &all, double seconds, TrackSummary *summary)
+{
+    if (!summary)
+        return;
+    *summary = {};
+    double residual = 0;
+    for (const auto &frames : all) {
+        for (const TrackedFrame &f : frames) {
+            ++summary->frames;
+            summary->flagged += f.flagged;
+            summary->reinitialised += f.reinitialised;
+            residual += f.residual;
+        }
+    }
+    summary->meanResidual = summary->frames ? residual / summary->frames : 0;
+    summary->seconds = seconds;
+}
+
+} // namespace
+
+std::vector<TrackedFrame> trackVideo(const AamModel &model, const TrackInput &input, const TrackOptions &options,
+                                     const ProgressCallback &progress, TrackSummary *summary)
+{
+    std::string why;
+    if (!options.isValid(&why))
+        throw Error(why);
+    const auto t0 = std::chrono::steady_clock::now();
+    std::vector<TrackedFrame> frames = Tracker(model, input, options).run(progress);
+    summarise({frames}, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), summary);
+    return frames;
+}
+
+std::vector<std::vector<TrackedFrame>> trackVideos(const AamModel &model, const std::vector<TrackInput> &inputs,
+                                                   const TrackOptions &options, const ProgressCallback &progress,
+                                                   TrackSummary *summary)
+{
+    std::string why;
+    if (!options.isValid(&why))
+        throw Error(why);
+    const auto t0 = std::chrono::steady_clock::now();
+    std::vector<std::vector<TrackedFrame>> results(inputs.size());
+    std::atomic<std::size_t> next{0};
+    std::atomic<std::size_t> finished{0};
+    std::atomic<bool> stop{false};
+    std::mutex errorMutex;
+    std::string firstError;
+    const int threads = std::min<int>(options.threads > 0 ? options.threads
+                                                          : int(std::max(1u, std::thread::hardware_concurrency())),
+                                      int(std::max<std::size_t>(1, inputs.size())));
+    std::vector<std::thread> workers;
+    for (int t = 0; t < threads; ++t) {
+        workers.emplace_back([&] {
+            for (;;) {
+                const std::size_t i = next++;
+                if (i >= inputs.size() || stop)
+                    return;
+                try {
+                    results[i] = Tracker(model, inputs[i], options).run([&](double, std::string_view) { return !stop.load(); });
+                } catch (const Cancelled &) {
+                    return;
+                } catch (const std::exception &e) {
+                    std::lock_guard lock(errorMutex);
+                    if (firstError.empty())
+                        firstError = e.what();
+                    stop = true;
+                    return;
+                }
+                ++finished;
+            }
+        });
+    }
+    bool cancelled = false;
+    while (finished < inputs.size() && !stop) {
+        if (progress && !progress(double(finished) / double(std::max<std::size_t>(1, inputs.size())), "tracking"))
+            cancelled = stop = true;
+        std::this_thread::sleep_for(std::chrono::milliseconds(30));
+    }
+    for (std::thread &w : workers)
+        w.join();
+    if (!firstError.empty())
+        throw Error(firstError);
+    if (cancelled)
+        throw Cancelled{};
+    reportProgress(progress, 1.0, "done");
+    summarise(results, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), summary);
+    return results;
+}
+
+} // namespace dv::aam
