@@ -28,12 +28,14 @@ add_library(dv_engine STATIC
   src/aam/fitter.cpp
   src/aam/landmarkscheme.cpp
   src/aam/modeldata.h
+  src/aam/modepictures.cpp
   src/aam/pca.cpp
   src/aam/procrustes.cpp
   src/aam/pts.cpp
   src/aam/tracker.cpp
   src/aam/triangulation.cpp
   src/aam/warp.cpp
+  src/aam/workflow.cpp
   src/core/error.cpp
   src/core/phoneset.cpp
   src/core/tier.cpp

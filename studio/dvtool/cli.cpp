@@ -185,6 +185,10 @@ int Cli::run(const QStringList &arguments)
     const QString first = args.takeFirst();
     if (first == QLatin1String("--help") || first == QLatin1String("-h") || first == QLatin1String("help")) {
         if (!args.isEmpty()) {
+            if (const Command *c = args.size() > 1 ? find(args[0] + QLatin1Char(' ') + args[1]) : nullptr) {
+                printCommandHelp(*c, mOut);
+                return Success;
+            }
             if (const Command *c = find(args.first())) {
                 printCommandHelp(*c, mOut);
                 return Success;
@@ -200,6 +204,22 @@ int Cli::run(const QStringList &arguments)
         return Success;
     }
     const Command *command = find(first);
+    // Two-word commands: "landmarks import", "aam build".
+    if (!command && !args.isEmpty()) {
+        command = find(first + QLatin1Char(' ') + args.first());
+        if (command)
+            args.removeFirst();
+        else if (find(first + QStringLiteral(" help")) == nullptr) {
+            bool family = false;
+            for (const Command &c : mCommands)
+                family |= c.name.startsWith(first + QLatin1Char(' '));
+            if (family) {
+                mErr << Tr::tr("dvtool %1: no subcommand '%2'").arg(first, args.first()) << Qt::endl;
+                mErr << Tr::tr("Try 'dvtool --help' for the list of commands.") << Qt::endl;
+                return UsageError;
+            }
+        }
+    }
     if (!command) {
         if (first.startsWith(QLatin1Char('-')))
             mErr << Tr::tr("dvtool: unknown option '%1'").arg(first) << Qt::endl;

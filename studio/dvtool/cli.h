@@ -119,6 +119,7 @@ private:
 void registerProjectCommands(Cli &cli);
 void registerLabelCommands(Cli &cli);
 void registerSampleCommands(Cli &cli);
+void registerAamCommands(Cli &cli);
 
 QList<Option> newFromSampleOptions();
 int generateSampleIntoProject(Invocation &inv, dv::Project &project);

@@ -14,5 +14,6 @@ int main(int argc, char *argv[])
     dvtool::registerProjectCommands(cli);
     dvtool::registerLabelCommands(cli);
     dvtool::registerSampleCommands(cli);
+    dvtool::registerAamCommands(cli);
     return cli.run(QCoreApplication::arguments());
 }

@@ -82,6 +82,43 @@ std::string hostName()
     return buf;
 }
 
+// Points and parameters are stored as little-endian float64 arrays (x86 and ARM both).
+std::string pointsBlob(const Shape2d &s)
+{
+    std::string b(s.size() * 16, '\0');
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        std::memcpy(b.data() + 16 * i, &s[i].x, 8);
+        std::memcpy(b.data() + 16 * i + 8, &s[i].y, 8);
+    }
+    return b;
+}
+
+Shape2d pointsFromBlob(const std::string &b)
+{
+    Shape2d s(b.size() / 16);
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        std::memcpy(&s[i].x, b.data() + 16 * i, 8);
+        std::memcpy(&s[i].y, b.data() + 16 * i + 8, 8);
+    }
+    return s;
+}
+
+std::string doublesBlob(const std::vector<double> &v)
+{
+    std::string b(v.size() * 8, '\0');
+    if (!v.empty())
+        std::memcpy(b.data(), v.data(), b.size());
+    return b;
+}
+
+std::vector<double> doublesFromBlob(const std::string &b)
+{
+    std::vector<double> v(b.size() / 8);
+    if (!v.empty())
+        std::memcpy(v.data(), b.data(), v.size() * 8);
+    return v;
+}
+
 } // namespace
 
 struct Project::Impl
@@ -510,6 +547,144 @@ void Project::setTiers(std::int64_t id, const TierSet &tiers)
     Transaction t(*d->db);
     d->writeTiers(id, tiers);
     t.commit();
+}
+
+void Project::setLandmarks(std::int64_t utterance, const LandmarkAnnotation &a)
+{
+    setLandmarks(utterance, std::vector<LandmarkAnnotation>{a});
+}
+
+void Project::setLandmarks(std::int64_t utterance, const std::vector<LandmarkAnnotation> &annotations)
+{
+    d->requireWritable();
+    Transaction t(*d->db);
+    Statement st(*d->db, "INSERT INTO landmarks(utterance_id, frame, scheme, points, source) VALUES (?1, ?2, ?3, ?4, ?5) "
+                         "ON CONFLICT(utterance_id, frame) DO UPDATE SET scheme = excluded.scheme, points = excluded.points, "
+                         "source = excluded.source, modified = strftime('%Y-%m-%dT%H:%M:%SZ', 'now')");
+    for (const LandmarkAnnotation &a : annotations) {
+        const std::string blob = pointsBlob(a.points);
+        st.bind(1, utterance).bind(2, a.frame).bind(3, a.scheme).bindBlob(4, blob.data(), blob.size()).bind(5, a.source);
+        st.run();
+    }
+    t.commit();
+}
+
+void Project::removeLandmarks(std::int64_t utterance, std::int64_t frame)
+{
+    d->requireWritable();
+    Transaction t(*d->db);
+    Statement st(*d->db, "DELETE FROM landmarks WHERE utterance_id = ?1 AND frame = ?2");
+    st.bind(1, utterance).bind(2, frame);
+    st.run();
+    t.commit();
+}
+
+std::vector<LandmarkAnnotation> Project::landmarks(std::int64_t utterance) const
+{
+    std::vector<LandmarkAnnotation> out;
+    Statement st(*d->db, "SELECT frame, scheme, points, source FROM landmarks WHERE utterance_id = ?1 ORDER BY frame");
+    st.bind(1, utterance);
+    while (st.step())
+        out.push_back({st.integer(0), st.text(1), pointsFromBlob(st.blob(2)), st.text(3)});
+    return out;
+}
+
+std::optional<LandmarkAnnotation> Project::landmarks(std::int64_t utterance, std::int64_t frame) const
+{
+    Statement st(*d->db, "SELECT frame, scheme, points, source FROM landmarks WHERE utterance_id = ?1 AND frame = ?2");
+    st.bind(1, utterance).bind(2, frame);
+    if (!st.step())
+        return std::nullopt;
+    return LandmarkAnnotation{st.integer(0), st.text(1), pointsFromBlob(st.blob(2)), st.text(3)};
+}
+
+int Project::landmarkCount() const
+{
+    return int(d->db->queryInteger("SELECT COUNT(*) FROM landmarks"));
+}
+
+std::int64_t Project::addModel(const StoredModel &m, std::string_view data)
+{
+    d->requireWritable();
+    Transaction t(*d->db);
+    Statement st(*d->db, "INSERT INTO models(name, kind, scheme, settings, summary, data) VALUES (?1, ?2, ?3, ?4, ?5, ?6)");
+    st.bind(1, m.name).bind(2, m.kind).bind(3, m.scheme).bind(4, m.settings).bind(5, m.summary);
+    st.bindBlob(6, data.data(), data.size());
+    st.run();
+    const std::int64_t id = d->db->lastInsertRowId();
+    t.commit();
+    return id;
+}
+
+std::vector<StoredModel> Project::models(std::string_view kind) const
+{
+    std::vector<StoredModel> out;
+    Statement st(*d->db, "SELECT id, name, kind, scheme, settings, summary, created FROM models "
+                         "WHERE ?1 = '' OR kind = ?1 ORDER BY id");
+    st.bind(1, kind);
+    while (st.step())
+        out.push_back({st.integer(0), st.text(1), st.text(2), st.text(3), st.text(4), st.text(5), st.text(6)});
+    return out;
+}
+
+std::optional<StoredModel> Project::newestModel(std::string_view kind) const
+{
+    const auto all = models(kind);
+    if (all.empty())
+        return std::nullopt;
+    return all.back();
+}
+
+std::string Project::modelData(std::int64_t id) const
+{
+    Statement st(*d->db, "SELECT data FROM models WHERE id = ?1");
+    st.bind(1, id);
+    if (!st.step())
+        throw Error(d->path.string(), 0, "has no model with id " + std::to_string(id));
+    return st.blob(0);
+}
+
+void Project::removeModel(std::int64_t id)
+{
+    d->requireWritable();
+    Transaction t(*d->db);
+    Statement st(*d->db, "DELETE FROM models WHERE id = ?1");
+    st.bind(1, id);
+    st.run();
+    t.commit();
+}
+
+void Project::setTrack(std::int64_t utterance, std::int64_t model, const std::vector<StoredTrackFrame> &frames)
+{
+    d->requireWritable();
+    Transaction t(*d->db);
+    Statement del(*d->db, "DELETE FROM tracks WHERE utterance_id = ?1 AND model_id = ?2");
+    del.bind(1, utterance).bind(2, model);
+    del.run();
+    Statement st(*d->db, "INSERT INTO tracks(utterance_id, model_id, frame, points, params, residual, flags) "
+                         "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)");
+    for (const StoredTrackFrame &f : frames) {
+        const std::string pts = pointsBlob(f.points), params = doublesBlob(f.params);
+        st.bind(1, utterance).bind(2, model).bind(3, f.frame).bindBlob(4, pts.data(), pts.size());
+        st.bindBlob(5, params.data(), params.size()).bind(6, f.residual);
+        st.bind(7, (f.flagged ? 1 : 0) | (f.reinitialised ? 2 : 0) | (f.annotated ? 4 : 0));
+        st.run();
+    }
+    t.commit();
+}
+
+std::vector<StoredTrackFrame> Project::track(std::int64_t utterance, std::int64_t model) const
+{
+    std::vector<StoredTrackFrame> out;
+    Statement st(*d->db, "SELECT frame, points, params, residual, flags FROM tracks "
+                         "WHERE utterance_id = ?1 AND model_id = ?2 ORDER BY frame");
+    st.bind(1, utterance).bind(2, model);
+    while (st.step()) {
+        const int flags = int(st.integer(4));
+        out.push_back({st.integer(0), pointsFromBlob(st.blob(1)), doublesFromBlob(st.blob(2)), st.real(3),
+                       (flags & 1) != 0, (flags & 2) != 0, (flags & 4) != 0});
+    }
+    return out;
 }
 
 std::optional<std::string> Project::setting(std::string_view key) const

@@ -10,7 +10,7 @@ namespace dv::store {
 namespace {
 
 // Each entry is one migration; never edit a released one, append a new one.
-constexpr std::array<const char *, 1> kMigrations{
+constexpr std::array<const char *, 2> kMigrations{
     // 0 -> 1: utterances, their tiers, project settings.
     R"sql(
 CREATE TABLE settings (
@@ -59,6 +59,38 @@ CREATE TABLE points (
     PRIMARY KEY (tier_id, idx)
 ) WITHOUT ROWID;
 CREATE INDEX tiers_by_utterance ON tiers(utterance_id);
+)sql",
+    // 1 -> 2: landmark annotations, appearance models, tracks (§4.1).
+    R"sql(
+CREATE TABLE landmarks (
+    utterance_id INTEGER NOT NULL REFERENCES utterances(id) ON DELETE CASCADE,
+    frame        INTEGER NOT NULL,
+    scheme       TEXT NOT NULL,
+    points       BLOB NOT NULL,           -- little-endian float64 x, y pairs, image pixels
+    source       TEXT NOT NULL,           -- manual, ground truth, fitted, imported
+    modified     TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%SZ', 'now')),
+    PRIMARY KEY (utterance_id, frame)
+) WITHOUT ROWID;
+CREATE TABLE models (
+    id       INTEGER PRIMARY KEY,
+    name     TEXT NOT NULL,
+    kind     TEXT NOT NULL,               -- aam
+    scheme   TEXT NOT NULL,
+    settings TEXT NOT NULL,
+    summary  TEXT NOT NULL,
+    data     BLOB NOT NULL,
+    created  TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%SZ', 'now'))
+);
+CREATE TABLE tracks (
+    utterance_id INTEGER NOT NULL REFERENCES utterances(id) ON DELETE CASCADE,
+    model_id     INTEGER NOT NULL REFERENCES models(id) ON DELETE CASCADE,
+    frame        INTEGER NOT NULL,
+    points       BLOB NOT NULL,           -- float64 x, y pairs
+    params       BLOB NOT NULL,           -- float64 c
+    residual     REAL NOT NULL,
+    flags        INTEGER NOT NULL,        -- 1 flagged, 2 re-initialised, 4 annotated
+    PRIMARY KEY (utterance_id, model_id, frame)
+) WITHOUT ROWID;
 )sql",
 };
 

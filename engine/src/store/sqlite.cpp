@@ -113,6 +113,18 @@ Statement &Statement::bind(int index, std::string_view value)
     return *this;
 }
 
+Statement &Statement::bindBlob(int index, const void *data, std::size_t size)
+{
+    sqlite3_bind_blob64(mStmt, index, data, sqlite3_uint64(size), SQLITE_TRANSIENT);
+    return *this;
+}
+
+std::string Statement::blob(int column) const
+{
+    const auto *p = static_cast<const char *>(sqlite3_column_blob(mStmt, column));
+    return p ? std::string(p, std::size_t(sqlite3_column_bytes(mStmt, column))) : std::string();
+}
+
 Statement &Statement::bindNull(int index)
 {
     sqlite3_bind_null(mStmt, index);

@@ -29,6 +29,7 @@ public:
     Statement &bind(int index, const char *value) { return bind(index, std::string_view(value)); }
     Statement &bind(int index, const std::string &value) { return bind(index, std::string_view(value)); }
     Statement &bindNull(int index);
+    Statement &bindBlob(int index, const void *data, std::size_t size);
 
     // Runs to the next row: true when a row is available, false when done.
     bool step();
@@ -40,6 +41,7 @@ public:
     double real(int column) const;
     std::string text(int column) const;
     bool isNull(int column) const;
+    std::string blob(int column) const;
 
 private:
     Database &mDb;

@@ -47,6 +47,9 @@ struct UtteranceSummary
     int wordCount = 0; // non-silent intervals of the words tier
     int tierCount = 0;
     bool synthetic = false;
+    int annotatedFrames = 0; // frames with landmark annotations
+    int trackedFrames = 0;   // frames tracked with the newest model
+    int flaggedFrames = 0;   // of those, frames whose fit was flagged
 };
 
 } // namespace dv

@@ -11,6 +11,7 @@
 // Errors come back as dv::Error naming the project file. A Project is not thread-safe:
 // use it from one thread at a time.
 
+#include "dv/core/geometry.h"
 #include "dv/core/utterance.h"
 
 #include <filesystem>
@@ -21,6 +22,36 @@
 #include <vector>
 
 namespace dv {
+
+struct LandmarkAnnotation
+{
+    std::int64_t frame = 0;
+    std::string scheme;
+    Shape2d points;     // image pixels
+    std::string source; // "manual", "ground truth", "fitted", "imported"
+};
+
+struct StoredModel
+{
+    std::int64_t id = 0;
+    std::string name;
+    std::string kind;     // "aam"
+    std::string scheme;
+    std::string settings; // for people: the build options
+    std::string summary;  // for people: what the model holds
+    std::string created;  // ISO 8601, UTC
+};
+
+struct StoredTrackFrame
+{
+    std::int64_t frame = 0;
+    Shape2d points;
+    std::vector<double> params; // c
+    double residual = 0;
+    bool flagged = false;
+    bool reinitialised = false;
+    bool annotated = false;
+};
 
 enum class OpenMode { ReadOnly, ReadWrite };
 
@@ -78,6 +109,26 @@ public:
     void setTier(std::int64_t id, int index, const Tier &tier);
     // Replaces all tiers of the utterance.
     void setTiers(std::int64_t id, const TierSet &tiers);
+
+    // ---- landmark annotations (one per utterance and frame)
+    void setLandmarks(std::int64_t utterance, const LandmarkAnnotation &annotation);
+    // Many at once, in one transaction.
+    void setLandmarks(std::int64_t utterance, const std::vector<LandmarkAnnotation> &annotations);
+    void removeLandmarks(std::int64_t utterance, std::int64_t frame);
+    std::vector<LandmarkAnnotation> landmarks(std::int64_t utterance) const;
+    std::optional<LandmarkAnnotation> landmarks(std::int64_t utterance, std::int64_t frame) const;
+    int landmarkCount() const; // over the project
+
+    // ---- models (the AAM; later the viseme model)
+    std::int64_t addModel(const StoredModel &model, std::string_view data);
+    std::vector<StoredModel> models(std::string_view kind = {}) const;
+    std::optional<StoredModel> newestModel(std::string_view kind) const;
+    std::string modelData(std::int64_t id) const;
+    void removeModel(std::int64_t id);
+
+    // ---- tracks (per utterance and model; a track replaces the previous one)
+    void setTrack(std::int64_t utterance, std::int64_t model, const std::vector<StoredTrackFrame> &frames);
+    std::vector<StoredTrackFrame> track(std::int64_t utterance, std::int64_t model) const;
 
     // ---- settings (key/value, for the project's own preferences)
     std::optional<std::string> setting(std::string_view key) const;

@@ -1,0 +1,62 @@
+#pragma once
+// The AAM steps of a project, as dvtool and the studio run them: choose frames to
+// annotate, annotate from ground truth (sample corpus), build the model from every
+// annotation, track utterances, and store each result in the project.
+
+#include "dv/aam/aammodel.h"
+#include "dv/aam/tracker.h"
+#include "dv/core/progress.h"
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace dv {
+class Project;
+}
+
+namespace dv::aam {
+
+struct FrameRef
+{
+    std::int64_t utterance = 0;
+    std::int64_t frame = 0;
+};
+
+// Indices of `count` feature vectors spread as far apart as possible (farthest-point
+// sampling from the first).
+std::vector<std::size_t> farthestPoints(const std::vector<std::vector<double>> &features, int count);
+
+// Suggests `count` frames to annotate, spread over the utterances and the mouth's
+// appearance: frames every `step` frames are reduced to small grey thumbnails and
+// farthest-point sampled. Frames already annotated are not suggested.
+std::vector<FrameRef> suggestFrames(const Project &project, int count, int step = 3, const ProgressCallback &progress = {});
+
+// The sample corpus's ground-truth landmarks beside `video` (<stem>.landmarks.csv), if any.
+std::optional<std::filesystem::path> groundTruthFor(const std::filesystem::path &video);
+
+// Annotates `count` frames of the project's utterances that have ground truth (the
+// synthetic sample corpus), spread over utterances and mouth shapes, with the true
+// landmarks standing in for a person's clicks. Returns the number of frames annotated.
+int annotateFromGroundTruth(Project &project, int count, const ProgressCallback &progress = {});
+
+struct ProjectModel
+{
+    std::int64_t id = 0;
+    AamModel model;
+};
+
+// Builds the AAM from every annotation in the project and stores it (newest model).
+ProjectModel buildProjectModel(Project &project, const AamBuildOptions &options, const ProgressCallback &progress = {});
+
+// The project's newest AAM, loaded; nullopt when there is none.
+std::optional<ProjectModel> loadNewestModel(const Project &project);
+
+// Tracks the given utterances (empty: every utterance with video) with the model and
+// stores the tracks.
+TrackSummary trackProject(Project &project, const ProjectModel &model, const std::vector<std::int64_t> &utterances,
+                          const TrackOptions &options = {}, const ProgressCallback &progress = {});
+
+} // namespace dv::aam
