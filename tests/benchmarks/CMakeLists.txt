@@ -11,3 +11,4 @@ endfunction()
 
 dv_add_benchmark(bench_io SOURCES bench_io.cpp)
 dv_add_benchmark(bench_sample SOURCES bench_sample.cpp)
+dv_add_benchmark(bench_aam SOURCES bench_aam.cpp)

@@ -1,0 +1,121 @@
+// AAM fitting and tracking speed. Run: bench_aam [--benchmark_filter=...]
+//
+// The model: built from 30 rendered sample-corpus frames (320x240) with the default
+// options (reference frame 120 px wide, about 6,700 mesh pixels, 2 levels, up to 15
+// iterations per level). Figures: BM_Fit fits one frame from the previous frame's true
+// shape (what tracking does per frame), one thread; BM_Track tracks 8 utterances of
+// video (about 700 frames, decoding included) on 1 and on 2 threads.
+
+#include "dv/aam/aammodel.h"
+#include "dv/aam/fitter.h"
+#include "dv/aam/tracker.h"
+#include "dv/sample/renderer.h"
+#include "dv/sample/samplecorpus.h"
+
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+
+#include <unistd.h>
+
+namespace {
+
+using namespace dv;
+using namespace dv::aam;
+
+struct Setup
+{
+    ~Setup()
+    {
+        std::error_code ec;
+        std::filesystem::remove_all(corpus, ec);
+    }
+    AamModel model;
+    std::vector<std::vector<GreyImage>> pyramids; // of one utterance's frames
+    std::vector<Shape2d> truth;
+    std::filesystem::path corpus;
+    std::vector<TrackInput> inputs;
+};
+
+const Setup &setup()
+{
+    static const Setup s = [] {
+        Setup k;
+        const auto layout = sample::FrameLayout::forSize(320, 240);
+        const sample::MouthRenderer renderer(layout, 5);
+        const auto plans = sample::planUtterances(7, 4);
+        std::vector<TrainingFrame> frames;
+        for (int i = 0; i < 30; ++i) {
+            const auto m = sample::simulate(plans[std::size_t(i % 6)], layout);
+            const std::size_t f = std::size_t((i / 6) * 13 + 5) % m.shapes.size();
+            frames.push_back({renderer.render(m.shapes[f], m.pose[f], m.lighting[f], f),
+                              Shape2d(m.shapes[f].landmarks.begin(), m.shapes[f].landmarks.end())});
+        }
+        k.model = AamModel::build(LandmarkScheme::lipsAndJaw34(), frames, {});
+        const auto m = sample::simulate(plans[6], layout);
+        for (std::size_t f = 0; f < m.shapes.size(); ++f) {
+            k.pyramids.push_back(greyPyramid(renderer.render(m.shapes[f], m.pose[f], m.lighting[f], f)));
+            k.truth.emplace_back(m.shapes[f].landmarks.begin(), m.shapes[f].landmarks.end());
+        }
+        k.corpus = std::filesystem::temp_directory_path() / ("dvbench-aam-" + std::to_string(::getpid()));
+        sample::SampleCorpusOptions o;
+        o.outDir = k.corpus;
+        o.sentences = 8;
+        o.speech = sample::SpeechSource::Shipped;
+        const auto made = sample::generateSampleCorpus(o);
+        for (const std::string &name : made.names)
+            k.inputs.push_back({k.corpus / (name + ".mp4"), {}, frames.front().shape});
+        return k;
+    }();
+    return s;
+}
+
+void BM_Fit(benchmark::State &state)
+{
+    const Setup &s = setup();
+    std::size_t k = 1;
+    long iterations = 0;
+    for (auto _ : state) {
+        const FitResult r = fit(s.model, s.pyramids[k], s.truth[k - 1]);
+        iterations += r.iterations;
+        benchmark::DoNotOptimize(r);
+        k = k + 1 < s.pyramids.size() ? k + 1 : 1;
+    }
+    state.counters["frames/s"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
+    state.counters["iterations/frame"] = double(iterations) / double(state.iterations());
+    state.counters["mesh pixels"] = s.model.referencePixels();
+}
+BENCHMARK(BM_Fit)->Unit(benchmark::kMicrosecond);
+
+void BM_Warp(benchmark::State &state)
+{
+    const Setup &s = setup();
+    const auto &d = s.model;
+    std::vector<float> out(std::size_t(d.referencePixels()));
+    const PiecewiseAffineWarp warp(d.referenceShape(), d.mesh().triangles, d.referenceWidth(), d.referenceHeight());
+    for (auto _ : state) {
+        warp.warp(s.pyramids[1][1], s.truth[1], out.data());
+        benchmark::DoNotOptimize(out.data());
+    }
+    state.counters["pixels/s"] = benchmark::Counter(double(state.iterations()) * double(out.size()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_Warp)->Unit(benchmark::kMicrosecond);
+
+void BM_Track(benchmark::State &state)
+{
+    const Setup &s = setup();
+    TrackOptions o;
+    o.threads = int(state.range(0));
+    std::int64_t frames = 0;
+    for (auto _ : state) {
+        TrackSummary summary;
+        benchmark::DoNotOptimize(trackVideos(s.model, s.inputs, o, {}, &summary));
+        frames += summary.frames;
+    }
+    state.counters["frames/s"] = benchmark::Counter(double(frames), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_Track)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+} // namespace
+
+BENCHMARK_MAIN();
