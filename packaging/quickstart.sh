@@ -1,6 +1,7 @@
 #!/bin/sh
 # The README's main command: installs the dependencies, builds DV Studio, makes a project
-# from the built-in sample corpus and opens it in the studio, playing the first utterance.
+# from the built-in sample corpus, annotates, builds the AAM and tracks it, and opens the
+# result in the studio, playing the first utterance.
 #
 # The sample corpus is SYNTHETIC: a rendered talking mouth speaking Harvard sentences with
 # Festival's voice, with the true landmarks and articulation of every frame.
@@ -21,6 +22,11 @@ mkdir -p "$work"
 project="$work/sample.dvproj"
 rm -rf "$work/sample-sample"
 "$bin/dvtool" new --force --from-sample --sentences "${DV_SENTENCES:-20}" "$project"
+# §4.1: annotate 30 frames (the sample corpus's ground truth stands in for a person's
+# clicks), build the appearance model, track every frame of every utterance.
+"$bin/dvtool" landmarks import --ground-truth --frames 30 "$project"
+"$bin/dvtool" aam build "$project"
+"$bin/dvtool" track "$project"
 "$bin/dvtool" info --utterances "$project"
 
 if [ -z "${DV_NO_GUI:-}" ] && { [ -n "${DISPLAY:-}" ] || [ -n "${WAYLAND_DISPLAY:-}" ]; }; then

@@ -7,6 +7,8 @@ add_library(dv_ui STATIC
   commands/commandids.h
   commands/labelcommands.cpp
   commands/labelcommands.h
+  commands/landmarkcommands.cpp
+  commands/landmarkcommands.h
   dialogs/backgroundtask.cpp
   dialogs/backgroundtask.h
   dialogs/importdialog.cpp
@@ -21,6 +23,10 @@ add_library(dv_ui STATIC
   editors/editor.h
   editors/labellingeditor.cpp
   editors/labellingeditor.h
+  editors/landmarkseditor.cpp
+  editors/landmarkseditor.h
+  editors/modeleditor.cpp
+  editors/modeleditor.h
   mainwindow/mainwindow.cpp
   mainwindow/mainwindow.h
   mainwindow/recentfiles.cpp
@@ -29,6 +35,12 @@ add_library(dv_ui STATIC
   media/playback.h
   models/utterancetablemodel.cpp
   models/utterancetablemodel.h
+  widgets/landmarkview.cpp
+  widgets/landmarkview.h
+  widgets/modelview.cpp
+  widgets/modelview.h
+  widgets/residualplot.cpp
+  widgets/residualplot.h
   widgets/timelineview.cpp
   widgets/timelineview.h
   widgets/videoview.cpp

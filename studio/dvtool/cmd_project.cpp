@@ -137,6 +137,9 @@ QJsonObject utteranceJson(const dv::UtteranceSummary &u)
     o[QStringLiteral("words")] = u.wordCount;
     o[QStringLiteral("tiers")] = u.tierCount;
     o[QStringLiteral("synthetic")] = u.synthetic;
+    o[QStringLiteral("annotatedFrames")] = u.annotatedFrames;
+    o[QStringLiteral("trackedFrames")] = u.trackedFrames;
+    o[QStringLiteral("flaggedFrames")] = u.flaggedFrames;
     return o;
 }
 
@@ -171,17 +174,21 @@ int runInfo(Invocation &inv)
         inv.out() << dv::toQString(s.briefReport());
         if (inv.isSet(QStringLiteral("utterances")) && !utterances.empty()) {
             inv.out() << '\n'
-                      << QStringLiteral("%1 %2 %3 %4 %5\n")
+                      << QStringLiteral("%1 %2 %3 %4 %5 %6 %7 %8\n")
                              .arg(Tr::tr("name").leftJustified(24), Tr::tr("duration").rightJustified(9),
                                   Tr::tr("frames").rightJustified(7), Tr::tr("fps").rightJustified(10),
-                                  Tr::tr("phones").rightJustified(7));
+                                  Tr::tr("phones").rightJustified(7), Tr::tr("annotated").rightJustified(9),
+                                  Tr::tr("tracked").rightJustified(8), Tr::tr("flagged").rightJustified(8));
             for (const auto &u : utterances) {
-                inv.out() << QStringLiteral("%1 %2 %3 %4 %5\n")
+                inv.out() << QStringLiteral("%1 %2 %3 %4 %5 %6 %7 %8\n")
                                  .arg(dv::toQString(u.name).leftJustified(24))
                                  .arg(QString::number(u.duration, 'f', 2).rightJustified(9))
                                  .arg(QString::number(u.frameCount).rightJustified(7))
                                  .arg(dv::toQString(u.fps.describe()).rightJustified(10))
-                                 .arg(QString::number(u.phoneCount).rightJustified(7));
+                                 .arg(QString::number(u.phoneCount).rightJustified(7))
+                                 .arg(QString::number(u.annotatedFrames).rightJustified(9))
+                                 .arg(QString::number(u.trackedFrames).rightJustified(8))
+                                 .arg(QString::number(u.flaggedFrames).rightJustified(8));
             }
         }
     } catch (const dv::Error &e) {

@@ -5,6 +5,7 @@
 
 #include <QDir>
 #include <QFile>
+#include <QImage>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -56,6 +57,7 @@ private slots:
     void badCommandLinesSayWhatToDo();
     void importInfoExportCycle();
     void malformedLabelsAreNamedWithTheirLine();
+    void sampleAnnotateBuildTrackCycle();
 };
 
 void test_Dvtool::helpAndVersion()
@@ -204,6 +206,60 @@ void test_Dvtool::malformedLabelsAreNamedWithTheirLine()
     QVERIFY2(r.err.contains(QStringLiteral("%1:3: segment \"iy\" starts (3000) before the previous segment ends").arg(bad)),
              qPrintable(r.err));
     QVERIFY(r.out.contains(QStringLiteral("1 failed")));
+}
+
+void test_Dvtool::sampleAnnotateBuildTrackCycle()
+{
+    QTemporaryDir dir;
+    const QString project = dir.filePath(QStringLiteral("s.dvproj"));
+    Run r = dvtool({QStringLiteral("new"), project, QStringLiteral("--from-sample"), QStringLiteral("--sentences"),
+                    QStringLiteral("6"), QStringLiteral("--speech"), QStringLiteral("shipped")});
+    QVERIFY2(r.code == 0, qPrintable(r.err));
+    QVERIFY(r.out.contains(QStringLiteral("Imported 6 synthetic utterances")));
+
+    // Usage errors of the two-word commands.
+    r = dvtool({QStringLiteral("landmarks"), QStringLiteral("frobnicate"), project});
+    QCOMPARE(r.code, 2);
+    QVERIFY(r.err.startsWith(QStringLiteral("dvtool landmarks: no subcommand 'frobnicate'")));
+    r = dvtool({QStringLiteral("aam"), QStringLiteral("build"), project});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains(QStringLiteral("has 0 annotated frames; an appearance model needs at least 3")), qPrintable(r.err));
+    QCOMPARE(dvtool({QStringLiteral("help"), QStringLiteral("aam"), QStringLiteral("build")}).code, 0);
+
+    r = dvtool({QStringLiteral("landmarks"), QStringLiteral("import"), QStringLiteral("--ground-truth"),
+                QStringLiteral("--frames"), QStringLiteral("20"), project});
+    QVERIFY2(r.code == 0, qPrintable(r.err));
+    QVERIFY(r.out.startsWith(QStringLiteral("Annotated 20 frames")));
+    r = dvtool({QStringLiteral("aam"), QStringLiteral("build"), project});
+    QVERIFY2(r.code == 0, qPrintable(r.err));
+    QVERIFY(r.out.contains(QStringLiteral("from 20 annotated frames")));
+    r = dvtool({QStringLiteral("track"), project});
+    QVERIFY2(r.code == 0, qPrintable(r.err));
+    r = dvtool({QStringLiteral("info"), QStringLiteral("--json"), project});
+    const QJsonObject info = QJsonDocument::fromJson(r.out.toUtf8()).object();
+    int tracked = 0, frames = 0, annotated = 0;
+    for (const QJsonValue &u : info.value(QStringLiteral("utteranceList")).toArray()) {
+        tracked += u.toObject().value(QStringLiteral("trackedFrames")).toInt();
+        frames += u.toObject().value(QStringLiteral("frames")).toInt();
+        annotated += u.toObject().value(QStringLiteral("annotatedFrames")).toInt();
+    }
+    QCOMPARE(tracked, frames);
+    QCOMPARE(annotated, 20);
+
+    // Pictures of the modes, and the landmarks out and back in.
+    r = dvtool({QStringLiteral("aam"), QStringLiteral("modes"), project, QStringLiteral("--png"), dir.filePath(QStringLiteral("modes"))});
+    QVERIFY2(r.code == 0, qPrintable(r.err));
+    const QImage strip(dir.filePath(QStringLiteral("modes/shape-mode-1.png")));
+    QCOMPARE(strip.width(), 720);
+    r = dvtool({QStringLiteral("landmarks"), QStringLiteral("export"), project, QStringLiteral("--out"), dir.filePath(QStringLiteral("pts"))});
+    QVERIFY2(r.code == 0, qPrintable(r.err));
+    QCOMPARE(QDir(dir.filePath(QStringLiteral("pts"))).entryList({QStringLiteral("*.pts")}).size(), 20);
+    const QString other = dir.filePath(QStringLiteral("other.dvproj"));
+    QCOMPARE(dvtool({QStringLiteral("new"), other}).code, 0);
+    QCOMPARE(dvtool({QStringLiteral("import"), other, dir.filePath(QStringLiteral("s-sample"))}).code, 0);
+    r = dvtool({QStringLiteral("landmarks"), QStringLiteral("import"), other, dir.filePath(QStringLiteral("pts"))});
+    QVERIFY2(r.code == 0, qPrintable(r.err));
+    QVERIFY(r.out.startsWith(QStringLiteral("Imported 20 landmark files")));
 }
 
 QTEST_GUILESS_MAIN(test_Dvtool)

@@ -6,6 +6,7 @@ namespace dv {
 
 enum class CommandId {
     MoveBoundary = 1,
+    MoveLandmarks = 2,
 };
 
 } // namespace dv

@@ -72,6 +72,8 @@ void ProjectDocument::reloadUtterances()
         emit errorOccurred(toQString(e.what()));
     }
     mLoaded.clear();
+    mLandmarks.clear();
+    mTracks.clear();
     bool currentExists = false;
     for (const UtteranceSummary &s : mSummaries)
         currentExists |= s.id == mCurrent;
@@ -145,6 +147,129 @@ bool ProjectDocument::setTier(std::int64_t id, int index, const Tier &tier)
     }
     emit tierChanged(id, index);
     return true;
+}
+
+const std::vector<LandmarkAnnotation> &ProjectDocument::landmarks(std::int64_t utterance)
+{
+    auto it = mLandmarks.find(utterance);
+    if (it == mLandmarks.end()) {
+        std::vector<LandmarkAnnotation> loaded;
+        try {
+            loaded = mProject->landmarks(utterance);
+        } catch (const Error &e) {
+            emit errorOccurred(toQString(e.what()));
+        }
+        it = mLandmarks.emplace(utterance, std::move(loaded)).first;
+    }
+    return it->second;
+}
+
+const LandmarkAnnotation *ProjectDocument::landmarks(std::int64_t utterance, std::int64_t frame)
+{
+    for (const LandmarkAnnotation &a : landmarks(utterance)) {
+        if (a.frame == frame)
+            return &a;
+    }
+    return nullptr;
+}
+
+bool ProjectDocument::setLandmarks(std::int64_t utterance, std::int64_t frame, const Shape2d &points,
+                                   const std::string &source)
+{
+    std::vector<LandmarkAnnotation> &list = const_cast<std::vector<LandmarkAnnotation> &>(landmarks(utterance));
+    try {
+        if (points.empty())
+            mProject->removeLandmarks(utterance, frame);
+        else
+            mProject->setLandmarks(utterance, {frame, "lips-and-jaw-34", points, source});
+    } catch (const Error &e) {
+        emit errorOccurred(toQString(e.what()));
+        return false;
+    }
+    auto it = std::find_if(list.begin(), list.end(), [&](const LandmarkAnnotation &a) { return a.frame == frame; });
+    if (points.empty()) {
+        if (it != list.end())
+            list.erase(it);
+    } else if (it != list.end()) {
+        it->points = points;
+        it->source = source;
+    } else {
+        list.push_back({frame, "lips-and-jaw-34", points, source});
+        std::sort(list.begin(), list.end(), [](const auto &a, const auto &b) { return a.frame < b.frame; });
+    }
+    for (UtteranceSummary &s : mSummaries) {
+        if (s.id == utterance)
+            s.annotatedFrames = int(list.size());
+    }
+    emit landmarksChanged(utterance, frame);
+    return true;
+}
+
+const aam::ProjectModel *ProjectDocument::model()
+{
+    if (!mModelLoaded) {
+        mModelLoaded = true;
+        try {
+            mModel = aam::loadNewestModel(*mProject);
+        } catch (const Error &e) {
+            emit errorOccurred(toQString(e.what()));
+        }
+    }
+    return mModel ? &*mModel : nullptr;
+}
+
+aam::ProjectModel ProjectDocument::buildModel(const aam::AamBuildOptions &options, const ProgressCallback &progress)
+{
+    return aam::buildProjectModel(*mProject, options, progress);
+}
+
+aam::TrackSummary ProjectDocument::trackUtterances(const std::vector<std::int64_t> &utterances,
+                                                  const ProgressCallback &progress)
+{
+    const aam::ProjectModel *m = model();
+    if (!m)
+        throw Error("the project has no appearance model yet: build one in the model editor");
+    return aam::trackProject(*mProject, *m, utterances, {}, progress);
+}
+
+void ProjectDocument::modelsChanged()
+{
+    mModelLoaded = false;
+    mModel.reset();
+    mTracks.clear();
+    try {
+        const auto fresh = mProject->utterances();
+        for (UtteranceSummary &s : mSummaries) {
+            for (const UtteranceSummary &f : fresh) {
+                if (f.id == s.id) {
+                    s.annotatedFrames = f.annotatedFrames;
+                    s.trackedFrames = f.trackedFrames;
+                    s.flaggedFrames = f.flaggedFrames;
+                }
+            }
+        }
+    } catch (const Error &e) {
+        emit errorOccurred(toQString(e.what()));
+    }
+    emit modelChanged();
+    emit tracksChanged();
+}
+
+const std::vector<StoredTrackFrame> &ProjectDocument::track(std::int64_t utterance)
+{
+    auto it = mTracks.find(utterance);
+    if (it == mTracks.end()) {
+        std::vector<StoredTrackFrame> t;
+        if (const aam::ProjectModel *m = model()) {
+            try {
+                t = mProject->track(utterance, m->id);
+            } catch (const Error &e) {
+                emit errorOccurred(toQString(e.what()));
+            }
+        }
+        it = mTracks.emplace(utterance, std::move(t)).first;
+    }
+    return it->second;
 }
 
 void ProjectDocument::setSelection(const LabelSelection &selection)

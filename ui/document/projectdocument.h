@@ -6,13 +6,16 @@
 // writes to the project file first (one transaction) and only then changes the document
 // and emits the matching signal, so what the views show is always what is stored.
 
+#include "dv/aam/workflow.h"
 #include "dv/core/utterance.h"
+#include "dv/store/project.h"
 
 #include <QObject>
 #include <QString>
 
 #include <functional>
 #include <map>
+#include <optional>
 #include <memory>
 #include <string_view>
 #include <vector>
@@ -21,7 +24,6 @@ class QUndoStack;
 
 namespace dv {
 
-class Project;
 struct ImportSource;
 struct ImportOptions;
 struct ImportSummary;
@@ -69,6 +71,23 @@ public:
     // changes nothing and returns false.
     bool setTier(std::int64_t id, int index, const Tier &tier);
 
+    // ---- landmarks (called by undo commands; each writes to the project first)
+    const std::vector<LandmarkAnnotation> &landmarks(std::int64_t utterance);
+    const LandmarkAnnotation *landmarks(std::int64_t utterance, std::int64_t frame);
+    // Stores the frame's annotation, or removes it when `points` is empty.
+    bool setLandmarks(std::int64_t utterance, std::int64_t frame, const Shape2d &points, const std::string &source);
+
+    // ---- the appearance model and tracks (the project's newest model)
+    const aam::ProjectModel *model();
+    // Builds a model from every annotation (on the calling thread; see runInBackground).
+    aam::ProjectModel buildModel(const aam::AamBuildOptions &options, const ProgressCallback &progress);
+    // Tracks utterances (empty: all) with the model; stores the tracks (calling thread).
+    aam::TrackSummary trackUtterances(const std::vector<std::int64_t> &utterances, const ProgressCallback &progress);
+    // After a build or tracking on another thread: reload and tell the views.
+    void modelsChanged();
+    // The newest model's track of an utterance (empty when not tracked).
+    const std::vector<StoredTrackFrame> &track(std::int64_t utterance);
+
     // ---- selection
     const LabelSelection &selection() const { return mSelection; }
     void setSelection(const LabelSelection &selection);
@@ -84,6 +103,9 @@ signals:
     void tierChanged(std::int64_t id, int tierIndex);
     void selectionChanged();
     void errorOccurred(const QString &message);
+    void landmarksChanged(std::int64_t utterance, std::int64_t frame);
+    void modelChanged();
+    void tracksChanged();
 
 private:
     explicit ProjectDocument(std::unique_ptr<Project> project);
@@ -95,6 +117,10 @@ private:
     std::map<std::int64_t, Utterance> mLoaded;
     std::int64_t mCurrent = 0;
     LabelSelection mSelection;
+    std::map<std::int64_t, std::vector<LandmarkAnnotation>> mLandmarks;
+    std::optional<aam::ProjectModel> mModel;
+    bool mModelLoaded = false;
+    std::map<std::int64_t, std::vector<StoredTrackFrame>> mTracks;
 };
 
 } // namespace dv

@@ -1,6 +1,7 @@
 #include "labellingeditor.h"
 
 #include "document/projectdocument.h"
+#include "dv/aam/landmarkscheme.h"
 #include "dv/plugin/labelio.h"
 #include "dv/plugin/qtconvert.h"
 #include "media/playback.h"
@@ -83,8 +84,10 @@ LabellingEditor::LabellingEditor(const LabelIO *labelIO, QObject *parent)
         [this] { exportLabels(); });
 
     connect(mPlayback, &Playback::frameChanged, this, [this](const QImage &img, std::int64_t frame) {
-        if (mVideo)
-            mVideo->setFrame(img, frame, mPlayback->fps().frameToSeconds(frame));
+        if (!mVideo)
+            return;
+        mVideo->setFrame(img, frame, mPlayback->fps().frameToSeconds(frame));
+        showTrack(frame);
     });
     connect(mPlayback, &Playback::playingChanged, this, [this](bool playing) {
         mPlay->setIcon(QIcon::fromTheme(playing ? QStringLiteral("media-playback-pause")
@@ -180,8 +183,36 @@ void LabellingEditor::showUtterance(std::int64_t id)
         mVideo->setPlaceholder(tr("The video %1 cannot be shown.").arg(toQString(u->videoPath)));
     mTimeline->showUtterance(id);
     const QImage first = mPlayback->frameAt(0);
-    if (!first.isNull())
+    if (!first.isNull()) {
         mVideo->setFrame(first, 0, 0.0);
+        showTrack(0);
+    }
+}
+
+void LabellingEditor::showTrack(std::int64_t frame)
+{
+    // The frame's status and its tracked lips over the video.
+    if (!mDocument || !mVideo)
+        return;
+    const std::int64_t utt = mDocument->currentUtterance();
+    const auto &track = mDocument->track(utt);
+    const bool annotated = mDocument->landmarks(utt, frame) != nullptr;
+    if (frame < 0 || frame >= std::int64_t(track.size())) {
+        mVideo->setOverlay({}, {}, annotated ? tr("annotated") : QString());
+        return;
+    }
+    const StoredTrackFrame &f = track[std::size_t(frame)];
+    std::vector<QPolygonF> contours;
+    for (const LandmarkContour &c : LandmarkScheme::lipsAndJaw34().contours()) {
+        QPolygonF poly;
+        for (int i : c.points)
+            poly << QPointF(f.points[std::size_t(i)].x, f.points[std::size_t(i)].y);
+        if (c.closed && !poly.isEmpty())
+            poly << poly.front();
+        contours.push_back(poly);
+    }
+    const QString status = annotated ? tr("annotated") : f.flagged ? tr("tracked, flagged") : tr("tracked");
+    mVideo->setOverlay(contours, f.flagged ? QColor(255, 90, 40) : QColor(90, 255, 120), status);
 }
 
 void LabellingEditor::deactivate()

@@ -45,6 +45,7 @@ private:
     void stepFrames(int frames);
     void exportLabels();
     void fillUtteranceBox();
+    void showTrack(std::int64_t frame);
 
     const LabelIO *mLabelIO;
     ProjectDocument *mDocument = nullptr;

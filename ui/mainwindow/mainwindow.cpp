@@ -10,6 +10,8 @@
 #include "dv/plugin/pluginmanager.h"
 #include "editors/corpuseditor.h"
 #include "editors/labellingeditor.h"
+#include "editors/landmarkseditor.h"
+#include "editors/modeleditor.h"
 #include "media/playback.h"
 #include "recentfiles.h"
 
@@ -46,12 +48,14 @@ MainWindow::MainWindow(PluginManager *plugins, QWidget *parent)
     , mEditorActions(new QActionGroup(this))
     , mCorpus(new CorpusEditor(mLabelIO.get(), this))
     , mLabelling(new LabellingEditor(mLabelIO.get(), this))
+    , mLandmarks(new LandmarksEditor(this))
+    , mModel(new ModelEditor(this))
 {
     initUiResources();
     setObjectName(QStringLiteral("mainWindow"));
     setCentralWidget(mStack);
     setWindowIcon(QIcon(QStringLiteral(":/dvstudio/icons/dvstudio.svg")));
-    mEditors = {mCorpus, mLabelling};
+    mEditors = {mCorpus, mLabelling, mLandmarks, mModel};
     for (Editor *e : mEditors) {
         mStack->addWidget(e->widget());
         for (QToolBar *tb : e->toolBars()) {

@@ -18,6 +18,8 @@ class CorpusEditor;
 class Editor;
 class LabelIO;
 class LabellingEditor;
+class LandmarksEditor;
+class ModelEditor;
 class PluginManager;
 class ProjectDocument;
 class RecentFiles;
@@ -48,6 +50,8 @@ public:
     void showEditor(const QString &id);
     CorpusEditor *corpusEditor() const { return mCorpus; }
     LabellingEditor *labellingEditor() const { return mLabelling; }
+    LandmarksEditor *landmarksEditor() const { return mLandmarks; }
+    ModelEditor *modelEditor() const { return mModel; }
     QUndoGroup *undoGroup() const { return mUndoGroup; }
 
 protected:
@@ -71,6 +75,8 @@ private:
     QActionGroup *mEditorActions;
     CorpusEditor *mCorpus;
     LabellingEditor *mLabelling;
+    LandmarksEditor *mLandmarks;
+    ModelEditor *mModel;
     std::vector<Editor *> mEditors;
     Editor *mCurrent = nullptr;
     RecentFiles *mRecent = nullptr;

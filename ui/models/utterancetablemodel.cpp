@@ -3,6 +3,7 @@
 #include "document/projectdocument.h"
 #include "dv/plugin/qtconvert.h"
 
+#include <QColor>
 #include <QFileInfo>
 
 namespace dv {
@@ -16,6 +17,11 @@ UtteranceTableModel::UtteranceTableModel(ProjectDocument *document, QObject *par
         endResetModel();
     });
     connect(document, &ProjectDocument::tierChanged, this, [this](std::int64_t id, int) { onTierChanged(id); });
+    connect(document, &ProjectDocument::landmarksChanged, this, [this](std::int64_t id, std::int64_t) { onTierChanged(id); });
+    connect(document, &ProjectDocument::tracksChanged, this, [this] {
+        if (rowCount() > 0)
+            emit dataChanged(index(0, 0), index(rowCount() - 1, ColumnCount - 1));
+    });
 }
 
 int UtteranceTableModel::rowCount(const QModelIndex &parent) const
@@ -51,6 +57,8 @@ QVariant UtteranceTableModel::data(const QModelIndex &index, int role) const
     const UtteranceSummary &u = mDocument->utterances()[std::size_t(index.row())];
     if (role == IdRole)
         return QVariant::fromValue(qint64(u.id));
+    if (role == Qt::ForegroundRole && index.column() == Tracked && u.flaggedFrames > 0)
+        return QColor(190, 40, 30);
     if (role == Qt::TextAlignmentRole && index.column() != Name && index.column() != Status)
         return int(Qt::AlignRight | Qt::AlignVCenter);
     if (role == Qt::ToolTipRole && index.column() == Name) {
@@ -79,11 +87,21 @@ QVariant UtteranceTableModel::data(const QModelIndex &index, int role) const
         return u.wordCount;
     case Phones:
         return u.phoneCount;
+    case Annotated:
+        return u.annotatedFrames;
+    case Tracked:
+        if (u.trackedFrames == 0)
+            return QString();
+        return u.flaggedFrames ? tr("%1 (%2 flagged)").arg(u.trackedFrames).arg(u.flaggedFrames) : QString::number(u.trackedFrames);
     case Status:
         if (u.tierCount == 0)
             return tr("no labels");
         if (u.phoneCount == 0)
             return tr("no phones tier");
+        if (u.trackedFrames > 0 && u.trackedFrames >= u.frameCount)
+            return u.flaggedFrames ? tr("tracked, %n frame(s) to check", nullptr, u.flaggedFrames) : tr("tracked");
+        if (u.annotatedFrames > 0)
+            return tr("annotated");
         return u.synthetic ? tr("labelled (synthetic)") : tr("labelled");
     }
     return {};
@@ -106,6 +124,10 @@ QVariant UtteranceTableModel::headerData(int section, Qt::Orientation orientatio
         return tr("Words");
     case Phones:
         return tr("Phones");
+    case Annotated:
+        return tr("Annotated");
+    case Tracked:
+        return tr("Tracked");
     case Status:
         return tr("Annotation");
     }

@@ -15,7 +15,7 @@ class UtteranceTableModel : public QAbstractTableModel
     Q_OBJECT
 
 public:
-    enum Column { Name, Duration, Frames, FrameRate, Words, Phones, Status, ColumnCount };
+    enum Column { Name, Duration, Frames, FrameRate, Words, Phones, Annotated, Tracked, Status, ColumnCount };
     static constexpr int IdRole = Qt::UserRole + 1;
 
     explicit UtteranceTableModel(ProjectDocument *document, QObject *parent = nullptr);

@@ -20,6 +20,14 @@ void VideoView::setFrame(const QImage &image, qint64 frameIndex, double seconds)
     update();
 }
 
+void VideoView::setOverlay(const std::vector<QPolygonF> &contours, const QColor &colour, const QString &status)
+{
+    mOverlay = contours;
+    mOverlayColour = colour;
+    mStatus = status;
+    update();
+}
+
 void VideoView::setPlaceholder(const QString &text)
 {
     mPlaceholder = text;
@@ -47,7 +55,21 @@ void VideoView::paintEvent(QPaintEvent *)
     }
     p.setRenderHint(QPainter::SmoothPixmapTransform);
     p.drawImage(imageRect(), mImage);
-    const QString caption = tr("frame %1  ·  %2 s").arg(mFrame).arg(mSeconds, 0, 'f', 3);
+    if (!mOverlay.empty()) {
+        const QRect r = imageRect();
+        const double sx = double(r.width()) / mImage.width(), sy = double(r.height()) / mImage.height();
+        p.setRenderHint(QPainter::Antialiasing);
+        p.setPen(QPen(mOverlayColour, 1.5));
+        for (const QPolygonF &c : mOverlay) {
+            QPolygonF q;
+            for (const QPointF &pt : c)
+                q << QPointF(r.left() + pt.x() * sx, r.top() + pt.y() * sy);
+            p.drawPolyline(q);
+        }
+    }
+    QString caption = tr("frame %1  ·  %2 s").arg(mFrame).arg(mSeconds, 0, 'f', 3);
+    if (!mStatus.isEmpty())
+        caption += QStringLiteral("  ·  ") + mStatus;
     const QFontMetrics fm(font());
     const QRect box(imageRect().left() + 6, imageRect().top() + 6, fm.horizontalAdvance(caption) + 12, fm.height() + 6);
     p.fillRect(box, QColor(0, 0, 0, 150));

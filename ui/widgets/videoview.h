@@ -3,7 +3,10 @@
 // and time in a corner. Without video it says so.
 
 #include <QImage>
+#include <QPolygonF>
 #include <QWidget>
+
+#include <vector>
 
 namespace dv {
 
@@ -15,6 +18,9 @@ public:
     explicit VideoView(QWidget *parent = nullptr);
 
     void setFrame(const QImage &image, qint64 frameIndex, double seconds);
+    // Contours drawn over the frame (image pixels; empty: none) and a status for the caption
+    // ("tracked", "flagged", "annotated").
+    void setOverlay(const std::vector<QPolygonF> &contours, const QColor &colour, const QString &status);
     void setPlaceholder(const QString &text);
     const QImage &image() const { return mImage; }
     qint64 frameIndex() const { return mFrame; }
@@ -31,6 +37,9 @@ private:
     qint64 mFrame = -1;
     double mSeconds = 0;
     QString mPlaceholder;
+    std::vector<QPolygonF> mOverlay;
+    QColor mOverlayColour;
+    QString mStatus;
 };
 
 } // namespace dv

@@ -384,6 +384,7 @@ double AamModel::combinedTotalVariance() const { return d->combinedTotal; }
 double AamModel::shapeWeight() const { return d->wp; }
 double AamModel::appearanceWeight() const { return d->wl; }
 int AamModel::referenceWidth() const { return d->levels.front().warp.width(); }
+double AamModel::residualThreshold() const { return d->residualThreshold; }
 int AamModel::referenceHeight() const { return d->levels.front().warp.height(); }
 const Shape2d &AamModel::referenceShape() const { return d->levels.front().reference; }
 const Shape2d &AamModel::meanShape() const { return d->mean; }

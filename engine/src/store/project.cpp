@@ -364,6 +364,24 @@ std::vector<UtteranceSummary> Project::utterances() const
             out.push_back(std::move(s));
         }
     }
+    // Annotated frames, and frames tracked (and flagged) with the newest appearance model.
+    {
+        Statement st(*d->db, "SELECT utterance_id, COUNT(*) FROM landmarks GROUP BY utterance_id");
+        while (st.step()) {
+            for (UtteranceSummary &u : out)
+                if (u.id == st.integer(0))
+                    u.annotatedFrames = int(st.integer(1));
+        }
+        Statement tr(*d->db, "SELECT utterance_id, COUNT(*), SUM(flags & 1) FROM tracks WHERE model_id = "
+                             "(SELECT MAX(id) FROM models WHERE kind = 'aam') GROUP BY utterance_id");
+        while (tr.step()) {
+            for (UtteranceSummary &u : out)
+                if (u.id == tr.integer(0)) {
+                    u.trackedFrames = int(tr.integer(1));
+                    u.flaggedFrames = int(tr.integer(2));
+                }
+        }
+    }
     Statement labels(*d->db,
                      "SELECT t.utterance_id, t.name, i.label FROM tiers t JOIN intervals i ON i.tier_id = t.id "
                      "WHERE t.kind = 0 ORDER BY t.utterance_id, t.position");
@@ -726,7 +744,11 @@ ProjectSummary Project::summary() const
         s.totalFrames += u.frameCount;
         s.phones += u.phoneCount;
         s.words += u.wordCount;
+        s.annotatedFrames += u.annotatedFrames;
+        s.trackedFrames += u.trackedFrames;
+        s.flaggedFrames += u.flaggedFrames;
     }
+    s.models = int(d->db->queryInteger("SELECT COUNT(*) FROM models"));
     s.frameRates.assign(rates.begin(), rates.end());
     return s;
 }
@@ -744,6 +766,10 @@ std::string ProjectSummary::briefReport() const
             r += (i ? ", " : "") + frameRates[i];
     }
     r += "\n  " + std::to_string(words) + " words, " + std::to_string(phones) + " phones\n";
+    if (annotatedFrames > 0 || models > 0)
+        r += "  " + std::to_string(annotatedFrames) + " annotated frames, " + std::to_string(models) +
+             (models == 1 ? " model, " : " models, ") + std::to_string(trackedFrames) + " frames tracked (" +
+             std::to_string(flaggedFrames) + " flagged)\n";
     if (synthetic > 0)
         r += "  " + std::to_string(synthetic)
             + " of the utterances are synthetic (made by the sample-corpus generator)\n";

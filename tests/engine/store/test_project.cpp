@@ -283,3 +283,93 @@ TEST(Project, SigkillDuringBatchImportKeepsEveryCommittedUtterance)
     EXPECT_EQ(summary.imported, 400 - int(list.size()));
     EXPECT_EQ(p->utterances().size(), 400u);
 }
+
+TEST(Project, MigratesAVersionOneProjectAndKeepsItsData)
+{
+    dvtest::TempDir dir;
+    const auto path = dir / "old.dvproj";
+    // A project as DV Studio 0.1 (format 1) wrote it.
+    sqlite3 *db = nullptr;
+    ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
+    const char *v1 = R"sql(
+PRAGMA journal_mode = WAL;
+CREATE TABLE settings (key TEXT PRIMARY KEY, value TEXT NOT NULL);
+CREATE TABLE utterances (id INTEGER PRIMARY KEY, name TEXT NOT NULL UNIQUE, video_path TEXT NOT NULL DEFAULT '',
+  audio_path TEXT NOT NULL DEFAULT '', label_path TEXT NOT NULL DEFAULT '', fps_num INTEGER NOT NULL CHECK (fps_num > 0),
+  fps_den INTEGER NOT NULL CHECK (fps_den > 0), frame_count INTEGER NOT NULL DEFAULT 0, duration REAL NOT NULL DEFAULT 0,
+  width INTEGER NOT NULL DEFAULT 0, height INTEGER NOT NULL DEFAULT 0, transcript TEXT NOT NULL DEFAULT '',
+  synthetic INTEGER NOT NULL DEFAULT 0, imported_at TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%SZ', 'now')));
+CREATE TABLE tiers (id INTEGER PRIMARY KEY, utterance_id INTEGER NOT NULL REFERENCES utterances(id) ON DELETE CASCADE,
+  position INTEGER NOT NULL, name TEXT NOT NULL, kind INTEGER NOT NULL CHECK (kind IN (0, 1)), xmin REAL NOT NULL,
+  xmax REAL NOT NULL, UNIQUE (utterance_id, position));
+CREATE TABLE intervals (tier_id INTEGER NOT NULL REFERENCES tiers(id) ON DELETE CASCADE, idx INTEGER NOT NULL,
+  start REAL NOT NULL, "end" REAL NOT NULL, label TEXT NOT NULL, PRIMARY KEY (tier_id, idx)) WITHOUT ROWID;
+CREATE TABLE points (tier_id INTEGER NOT NULL REFERENCES tiers(id) ON DELETE CASCADE, idx INTEGER NOT NULL,
+  time REAL NOT NULL, mark TEXT NOT NULL, PRIMARY KEY (tier_id, idx)) WITHOUT ROWID;
+CREATE INDEX tiers_by_utterance ON tiers(utterance_id);
+INSERT INTO utterances(name, fps_num, fps_den, frame_count, duration) VALUES ('old', 25, 1, 50, 2.0);
+INSERT INTO tiers(utterance_id, position, name, kind, xmin, xmax) VALUES (1, 0, 'phones', 0, 0, 2);
+INSERT INTO intervals VALUES (1, 0, 0, 1, 'sil'), (1, 1, 1, 2, 'aa');
+PRAGMA application_id = 1146508112;
+PRAGMA user_version = 1;
+)sql";
+    ASSERT_EQ(sqlite3_exec(db, v1, nullptr, nullptr, nullptr), SQLITE_OK);
+    sqlite3_close(db);
+
+    // Read-only: refused, with what to do, and the file untouched.
+    EXPECT_NE(messageOf([&] { Project::open(path, OpenMode::ReadOnly); }).find("open it for writing once"), std::string::npos);
+    auto p = Project::open(path);
+    EXPECT_EQ(p->schemaVersion(), Project::currentSchemaVersion());
+    const auto id = p->findUtterance("old");
+    ASSERT_TRUE(id);
+    EXPECT_EQ(p->loadUtterance(*id).tiers.tiers[0].labels(), (std::vector<std::string>{"sil", "aa"}));
+    // The new tables work.
+    p->setLandmarks(*id, {3, "lips-and-jaw-34", {{1, 2}, {3, 4}}, "manual"});
+    EXPECT_EQ(p->landmarks(*id).size(), 1u);
+    EXPECT_EQ(p->integrityCheck(), "ok");
+}
+
+TEST(Project, LandmarksModelsAndTracksRoundTrip)
+{
+    dvtest::TempDir dir;
+    auto p = Project::create(dir / "p.dvproj");
+    const auto id = p->addUtterance(makeUtterance("s1"));
+    dv::Shape2d shape;
+    for (int i = 0; i < 34; ++i)
+        shape.push_back({10.25 + i, 20.125 - 0.5 * i});
+    p->setLandmarks(id, {{5, "lips-and-jaw-34", shape, "manual"}, {9, "lips-and-jaw-34", shape, "ground truth"}});
+    shape[3].x = 99.5;
+    p->setLandmarks(id, {5, "lips-and-jaw-34", shape, "manual"}); // replaces frame 5
+    auto all = p->landmarks(id);
+    ASSERT_EQ(all.size(), 2u);
+    EXPECT_EQ(all[0].frame, 5);
+    EXPECT_EQ(all[0].points, shape) << "points are stored bit for bit";
+    EXPECT_EQ(all[1].source, "ground truth");
+    p->removeLandmarks(id, 9);
+    EXPECT_EQ(p->landmarks(id).size(), 1u);
+    EXPECT_EQ(p->utteranceSummary(id)->annotatedFrames, 1);
+
+    dv::StoredModel m;
+    m.name = "test";
+    m.kind = "aam";
+    m.scheme = "lips-and-jaw-34";
+    const std::string blob("\x01\x02\x00\x03 binary", 10);
+    const auto mid = p->addModel(m, blob);
+    EXPECT_EQ(p->modelData(mid), blob);
+    EXPECT_EQ(p->newestModel("aam")->id, mid);
+    std::vector<dv::StoredTrackFrame> track;
+    for (int k = 0; k < 20; ++k)
+        track.push_back({k, shape, {0.5 * k, -1.0}, 0.1 * k, k == 7, k == 7, k == 5});
+    p->setTrack(id, mid, track);
+    const auto back = p->track(id, mid);
+    ASSERT_EQ(back.size(), 20u);
+    EXPECT_EQ(back[7].flagged, true);
+    EXPECT_EQ(back[5].annotated, true);
+    EXPECT_EQ(back[19].params, (std::vector<double>{9.5, -1.0}));
+    const auto summary = p->utteranceSummary(id);
+    EXPECT_EQ(summary->trackedFrames, 20);
+    EXPECT_EQ(summary->flaggedFrames, 1);
+    // Removing the model removes its tracks.
+    p->removeModel(mid);
+    EXPECT_TRUE(p->track(id, mid).empty());
+}

@@ -115,6 +115,9 @@ public:
     Image synthesize(const ModelParams &params, const Similarity &pose, int width, int height,
                      std::uint8_t background = 40) const;
 
+    // Fits with a larger residual than this are taken to have failed (the tracker flags them).
+    double residualThreshold() const;
+
     // "8 shape modes (95.1%), 6 + 9 appearance modes, c 20-D, from 30 frames".
     std::string summary() const;
 

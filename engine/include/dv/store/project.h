@@ -67,6 +67,10 @@ struct ProjectSummary
     int phones = 0; // non-silent phone intervals over all utterances
     int words = 0;
     std::vector<std::string> frameRates; // distinct, as "25 fps", "29.97 fps"
+    int annotatedFrames = 0;
+    int trackedFrames = 0; // with the newest appearance model
+    int flaggedFrames = 0;
+    int models = 0;
 
     // A few lines for people: "12 utterances, 41.2 s, 1234 frames at 25 fps, ...".
     std::string briefReport() const;

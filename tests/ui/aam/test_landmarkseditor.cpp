@@ -1,0 +1,256 @@
+// The AAM in the studio: drag landmarks (stored, one undo step), rubber-band selection,
+// build a model from the model editor and watch the mode explorer move, track an utterance
+// and see its status change in the corpus table. Screenshots of each.
+
+#include "document/projectdocument.h"
+#include "dv/aam/workflow.h"
+#include "dv/plugin/pluginmanager.h"
+#include "dv/sample/samplecorpus.h"
+#include "dv/store/importer.h"
+#include "dv/store/project.h"
+#include "editors/corpuseditor.h"
+#include "editors/landmarkseditor.h"
+#include "editors/modeleditor.h"
+#include "mainwindow/mainwindow.h"
+#include "models/utterancetablemodel.h"
+#include "uitestsupport.h"
+#include "widgets/landmarkview.h"
+#include "widgets/modelview.h"
+#include "widgets/residualplot.h"
+
+#include <QListWidget>
+#include <QPushButton>
+#include <QSlider>
+#include <QTableView>
+#include <QTest>
+#include <QUndoStack>
+
+using namespace dv;
+
+class test_LandmarksEditor : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void initTestCase();
+    void init();
+    void cleanup();
+    void dragALandmarkIsStoredAndUndone();
+    void rubberBandMovesPointsTogether();
+    void buildModelAndTheExplorerFollowsTheSliders();
+    void trackingChangesTheStatusColumn();
+
+private:
+    LandmarkAnnotation stored(std::int64_t frame);
+    QPoint pointOnScreen(int index);
+
+    QTemporaryDir mDir;
+    QString mPath;
+    std::int64_t mUtterance = 0;
+    std::int64_t mFrame = 0;
+    std::unique_ptr<PluginManager> mPlugins;
+    std::unique_ptr<MainWindow> mWindow;
+    LandmarksEditor *mEditor = nullptr;
+    LandmarkView *mView = nullptr;
+};
+
+void test_LandmarksEditor::initTestCase()
+{
+    // A small synthetic corpus with 12 annotated frames (ground truth as the clicks).
+    sample::SampleCorpusOptions o;
+    o.outDir = mDir.filePath(QStringLiteral("corpus")).toStdString();
+    o.sentences = 4;
+    o.speech = sample::SpeechSource::Shipped;
+    sample::generateSampleCorpus(o);
+    mPath = mDir.filePath(QStringLiteral("sample.dvproj"));
+    auto p = Project::create(mPath.toStdString());
+    ImportOptions io;
+    io.synthetic = true;
+    QCOMPARE(importSources(*p, planFolderImport(o.outDir).sources, io).imported, 4);
+    QCOMPARE(aam::annotateFromGroundTruth(*p, 12), 12);
+}
+
+void test_LandmarksEditor::init()
+{
+    mPlugins = std::make_unique<PluginManager>();
+    mWindow = std::make_unique<MainWindow>(mPlugins.get());
+    mWindow->resize(1280, 860);
+    QVERIFY(mWindow->openProject(mPath));
+    // The first utterance with an annotation, at its first annotated frame.
+    for (const UtteranceSummary &u : mWindow->document()->utterances()) {
+        if (!mWindow->document()->landmarks(u.id).empty()) {
+            mUtterance = u.id;
+            mFrame = mWindow->document()->landmarks(u.id).front().frame;
+            break;
+        }
+    }
+    QVERIFY(mUtterance);
+    mWindow->document()->setCurrentUtterance(mUtterance);
+    mWindow->showEditor(QStringLiteral("landmarks"));
+    mWindow->show();
+    QVERIFY(QTest::qWaitForWindowExposed(mWindow.get()));
+    mEditor = mWindow->landmarksEditor();
+    mView = mEditor->view();
+    mEditor->goToFrame(mFrame);
+    mView->fitToWindow();
+    QCOMPARE(mEditor->currentFrame(), mFrame);
+}
+
+void test_LandmarksEditor::cleanup()
+{
+    mWindow.reset();
+    mPlugins.reset();
+}
+
+LandmarkAnnotation test_LandmarksEditor::stored(std::int64_t frame)
+{
+    auto reader = Project::open(mPath.toStdString(), OpenMode::ReadOnly);
+    const auto a = reader->landmarks(mUtterance, frame);
+    return a ? *a : LandmarkAnnotation{};
+}
+
+QPoint test_LandmarksEditor::pointOnScreen(int index)
+{
+    return mView->toWidget(mView->shape()[std::size_t(index)]).toPoint();
+}
+
+void test_LandmarksEditor::dragALandmarkIsStoredAndUndone()
+{
+    const LandmarkAnnotation before = stored(mFrame);
+    QCOMPARE(before.points.size(), std::size_t(34));
+    const int corner = 20; // the right mouth corner
+    const QPoint from = pointOnScreen(corner);
+    const QPoint to = from + QPoint(24, -9);
+    QTest::mousePress(mView, Qt::LeftButton, {}, from);
+    QTest::mouseMove(mView, from + QPoint(8, -3));
+    QTest::mouseMove(mView, from + QPoint(16, -6));
+    QTest::mouseMove(mView, to);
+    QTest::mouseRelease(mView, Qt::LeftButton, {}, to);
+
+    const LandmarkAnnotation after = stored(mFrame);
+    const double dx = 24 / mView->zoom(), dy = -9 / mView->zoom();
+    QVERIFY(std::abs(after.points[corner].x - (before.points[corner].x + dx)) < 1e-9);
+    QVERIFY(std::abs(after.points[corner].y - (before.points[corner].y + dy)) < 1e-9);
+    QCOMPARE(after.points[0], before.points[0]); // the others stay
+    QCOMPARE(after.source, std::string("manual"));
+    QUndoStack *stack = mWindow->document()->undoStack();
+    QCOMPARE(stack->count(), 1); // one step for the whole drag
+
+    QTest::keyClick(mView, Qt::Key_Z, Qt::ControlModifier);
+    const LandmarkAnnotation undone = stored(mFrame);
+    QCOMPARE(undone.points, before.points);
+    QCOMPARE(undone.source, before.source);
+
+    // Arrow keys nudge the selected point by one pixel; a run of nudges is one step.
+    QCOMPARE(mView->selection(), std::vector<int>{corner});
+    QTest::keyClick(mView, Qt::Key_Left);
+    QTest::keyClick(mView, Qt::Key_Left);
+    QCOMPARE(stored(mFrame).points[corner].x, before.points[corner].x - 2);
+    QCOMPARE(stack->index(), 1);
+}
+
+void test_LandmarksEditor::rubberBandMovesPointsTogether()
+{
+    const LandmarkAnnotation before = stored(mFrame);
+    // A band round the inner lip, from above-left to below-right of its points.
+    double x0 = 1e9, y0 = 1e9, x1 = -1e9, y1 = -1e9;
+    for (int i = 26; i < 34; ++i) {
+        const QPointF w = mView->toWidget(before.points[std::size_t(i)]);
+        x0 = std::min(x0, w.x());
+        y0 = std::min(y0, w.y());
+        x1 = std::max(x1, w.x());
+        y1 = std::max(y1, w.y());
+    }
+    // Start the band on empty image: left of the inner corner but inside the outer lip.
+    const QPoint a(int(x0) - 3, int(y0) - 3), b(int(x1) + 3, int(y1) + 3);
+    QTest::mousePress(mView, Qt::LeftButton, {}, a);
+    QTest::mouseMove(mView, (a + b) / 2);
+    QTest::mouseMove(mView, b);
+    QTest::mouseRelease(mView, Qt::LeftButton, {}, b);
+    std::vector<int> selection = mView->selection();
+    // The band holds the inner lip (and may catch outer points close to it).
+    for (int i = 26; i < 34; ++i)
+        QVERIFY2(std::find(selection.begin(), selection.end(), i) != selection.end(), qPrintable(QString::number(i)));
+    const QPoint grab = pointOnScreen(28);
+    QTest::mousePress(mView, Qt::LeftButton, {}, grab);
+    QTest::mouseMove(mView, grab + QPoint(0, 12));
+    QTest::mouseRelease(mView, Qt::LeftButton, {}, grab + QPoint(0, 12));
+    const LandmarkAnnotation after = stored(mFrame);
+    for (int i : selection)
+        QVERIFY(std::abs(after.points[std::size_t(i)].y - (before.points[std::size_t(i)].y + 12 / mView->zoom())) < 1e-9);
+    QCOMPARE(after.points[0], before.points[0]);
+    dvtest::screenshot(mWindow.get(), QStringLiteral("landmarks-editor"));
+}
+
+void test_LandmarksEditor::buildModelAndTheExplorerFollowsTheSliders()
+{
+    mWindow->showEditor(QStringLiteral("model"));
+    ModelEditor *editor = mWindow->modelEditor();
+    QVERIFY(editor->buildButton()->isEnabled());
+    QTest::mouseClick(editor->buildButton(), Qt::LeftButton);
+    QVERIFY(mWindow->document()->model());
+    QVERIFY(!editor->sliders().empty());
+    const QImage mean = editor->modelView()->image();
+    QVERIFY(!mean.isNull());
+    // Move the first shape mode with the keyboard: the picture changes.
+    QSlider *slider = editor->sliders().front().slider;
+    slider->setFocus();
+    QTest::keyClick(slider, Qt::Key_PageUp);
+    QTest::keyClick(slider, Qt::Key_PageUp);
+    QCOMPARE(slider->value(), 100);
+    const QImage moved = editor->modelView()->image();
+    QVERIFY(moved != mean);
+    int different = 0;
+    for (int y = 0; y < moved.height(); y += 2)
+        for (int x = 0; x < moved.width(); x += 2)
+            different += moved.pixel(x, y) != mean.pixel(x, y);
+    QVERIFY2(different > 200, qPrintable(QString::number(different)));
+    dvtest::screenshot(mWindow.get(), QStringLiteral("model-editor"));
+    auto reader = Project::open(mPath.toStdString(), OpenMode::ReadOnly);
+    QVERIFY(reader->newestModel("aam"));
+}
+
+void test_LandmarksEditor::trackingChangesTheStatusColumn()
+{
+    if (!mWindow->document()->model()) {
+        mWindow->showEditor(QStringLiteral("model"));
+        QVERIFY(mWindow->modelEditor()->buildModel());
+        mWindow->showEditor(QStringLiteral("landmarks"));
+    }
+    QAbstractItemModel *table = mWindow->corpusEditor()->table()->model();
+    auto rowOf = [&] {
+        for (int r = 0; r < table->rowCount(); ++r)
+            if (table->index(r, 0).data(UtteranceTableModel::IdRole).toLongLong() == mUtterance)
+                return r;
+        return -1;
+    };
+    const int row = rowOf();
+    QVERIFY(row >= 0);
+    const QString statusBefore = table->index(row, UtteranceTableModel::Status).data().toString();
+    QCOMPARE(table->index(row, UtteranceTableModel::Tracked).data().toString(), QString());
+    // Ctrl+T in the editor tracks this utterance.
+    mView->setFocus();
+    QTest::keyClick(mView, Qt::Key_T, Qt::ControlModifier);
+    const UtteranceSummary *s = nullptr;
+    for (const UtteranceSummary &u : mWindow->document()->utterances())
+        if (u.id == mUtterance)
+            s = &u;
+    QVERIFY(s);
+    QCOMPARE(s->trackedFrames, int(s->frameCount));
+    const QString tracked = table->index(row, UtteranceTableModel::Tracked).data().toString();
+    QVERIFY2(tracked.startsWith(QString::number(s->frameCount)), qPrintable(tracked));
+    QVERIFY(table->index(row, UtteranceTableModel::Status).data().toString() != statusBefore);
+    QVERIFY(table->index(row, UtteranceTableModel::Status).data().toString().startsWith(QStringLiteral("tracked")));
+    // A frame without annotation now shows its track.
+    std::int64_t plain = 0;
+    while (mWindow->document()->landmarks(mUtterance, plain))
+        ++plain;
+    mEditor->goToFrame(plain);
+    QCOMPARE(mView->shape().size(), std::size_t(34));
+    dvtest::screenshot(mWindow.get(), QStringLiteral("tracking"));
+    mWindow->showEditor(QStringLiteral("corpus"));
+    dvtest::screenshot(mWindow.get(), QStringLiteral("corpus-tracked"));
+}
+
+QTEST_MAIN(test_LandmarksEditor)
+#include "test_landmarkseditor.moc"
