@@ -409,6 +409,218 @@
         <source>Wrote %1</source>
         <translation>%1 geschrieben</translation>
     </message>
+    <message>
+        <source>annotated</source>
+        <translation>annotiert</translation>
+    </message>
+    <message>
+        <source>tracked, flagged</source>
+        <translation>verfolgt, markiert</translation>
+    </message>
+    <message>
+        <source>tracked</source>
+        <translation>verfolgt</translation>
+    </message>
+</context>
+<context>
+    <name>dv::LandmarkView</name>
+    <message>
+        <source>No video frame</source>
+        <translation>Kein Videobild</translation>
+    </message>
+</context>
+<context>
+    <name>dv::LandmarksEditor</name>
+    <message>
+        <source>Landmarks</source>
+        <translation>Landmarken</translation>
+    </message>
+    <message>
+        <source>Frames</source>
+        <translation>Bilder</translation>
+    </message>
+    <message>
+        <source> Frame </source>
+        <translation> Bild </translation>
+    </message>
+    <message>
+        <source>Previous Annotated</source>
+        <translation>Vorherige Annotation</translation>
+    </message>
+    <message>
+        <source>Go to the previous annotated frame</source>
+        <translation>Zum vorherigen annotierten Bild springen</translation>
+    </message>
+    <message>
+        <source>Next Annotated</source>
+        <translation>Nächste Annotation</translation>
+    </message>
+    <message>
+        <source>Go to the next annotated frame</source>
+        <translation>Zum nächsten annotierten Bild springen</translation>
+    </message>
+    <message>
+        <source>Play / Pause</source>
+        <translation>Wiedergabe / Pause</translation>
+    </message>
+    <message>
+        <source>Play the video with the tracked mesh over it</source>
+        <translation>Das Video mit darübergelegtem verfolgtem Netz abspielen</translation>
+    </message>
+    <message>
+        <source>Place Mean Shape</source>
+        <translation>Mittlere Form setzen</translation>
+    </message>
+    <message>
+        <source>Put the model&apos;s mean shape (or a default mouth) on this frame</source>
+        <translation>Die mittlere Form des Modells (oder einen Standardmund) auf dieses Bild setzen</translation>
+    </message>
+    <message>
+        <source>Copy Nearest</source>
+        <translation>Nächstgelegene kopieren</translation>
+    </message>
+    <message>
+        <source>Copy the annotation of the nearest annotated frame</source>
+        <translation>Die Annotation des nächstgelegenen annotierten Bildes kopieren</translation>
+    </message>
+    <message>
+        <source>Fit AAM Here</source>
+        <translation>AAM hier anpassen</translation>
+    </message>
+    <message>
+        <source>Fit the appearance model to this frame, as a start to correct</source>
+        <translation>Das AAM an dieses Bild anpassen, als Ausgangspunkt für eine Korrektur</translation>
+    </message>
+    <message>
+        <source>Remove Annotation</source>
+        <translation>Annotation entfernen</translation>
+    </message>
+    <message>
+        <source>Remove this frame&apos;s annotation</source>
+        <translation>Die Annotation dieses Bildes entfernen</translation>
+    </message>
+    <message>
+        <source>Suggest Frames</source>
+        <translation>Bilder vorschlagen</translation>
+    </message>
+    <message>
+        <source>Suggest frames to annotate, spread over utterances and mouth shapes</source>
+        <translation>Bilder zum Annotieren vorschlagen, verteilt über Äußerungen und Mundformen</translation>
+    </message>
+    <message>
+        <source>Track Utterance</source>
+        <translation>Äußerung verfolgen</translation>
+    </message>
+    <message>
+        <source>Track this utterance with the appearance model</source>
+        <translation>Diese Äußerung mit dem AAM verfolgen</translation>
+    </message>
+    <message>
+        <source>Track All</source>
+        <translation>Alle verfolgen</translation>
+    </message>
+    <message>
+        <source>Track every utterance, on all cores</source>
+        <translation>Alle Äußerungen verfolgen, auf allen Kernen</translation>
+    </message>
+    <message>
+        <source>Mesh</source>
+        <translation>Netz</translation>
+    </message>
+    <message>
+        <source>Show the model&apos;s triangles</source>
+        <translation>Die Dreiecke des Modells anzeigen</translation>
+    </message>
+    <message>
+        <source>frame %1</source>
+        <translation>Bild %1</translation>
+    </message>
+    <message>
+        <source>annotated (%1)</source>
+        <translation>annotiert (%1)</translation>
+    </message>
+    <message>
+        <source>tracked, flagged (residual %1)</source>
+        <translation>verfolgt, markiert (Residuum %1)</translation>
+    </message>
+    <message>
+        <source>tracked (residual %1)</source>
+        <translation>verfolgt (Residuum %1)</translation>
+    </message>
+    <message>
+        <source>not annotated</source>
+        <translation>nicht annotiert</translation>
+    </message>
+    <message>
+        <source>frame %1 · annotated (%2)</source>
+        <translation>Bild %1 · annotiert (%2)</translation>
+    </message>
+    <message>
+        <source>frame %1 · flagged, residual %2</source>
+        <translation>Bild %1 · markiert, Residuum %2</translation>
+    </message>
+    <message>
+        <source>suggested: %1, frame %2</source>
+        <translation>vorgeschlagen: %1, Bild %2</translation>
+    </message>
+    <message>
+        <source>There is no annotated frame to copy yet.</source>
+        <translation>Es gibt noch kein annotiertes Bild zum Kopieren.</translation>
+    </message>
+    <message>
+        <source>Copy Nearest Annotation</source>
+        <translation>Nächstgelegene Annotation kopieren</translation>
+    </message>
+    <message>
+        <source>There is no appearance model yet: build one in the model editor.</source>
+        <translation>Es gibt noch kein AAM: Erstellen Sie eines im Modell-Editor.</translation>
+    </message>
+    <message>
+        <source>Place a shape first (Place Mean Shape), then fit from it.</source>
+        <translation>Setzen Sie zuerst eine Form (Mittlere Form setzen) und passen Sie dann ausgehend davon an.</translation>
+    </message>
+    <message>
+        <source>Fitted in %1 iterations, residual %2%3</source>
+        <translation>In %1 Iterationen angepasst, Residuum %2%3</translation>
+    </message>
+    <message>
+        <source> (looks wrong: correct it)</source>
+        <translation> (sieht falsch aus: bitte korrigieren)</translation>
+    </message>
+    <message>
+        <source>Looking for frames worth annotating...</source>
+        <translation>Bilder, deren Annotation sich lohnt, werden gesucht …</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n frame(s) suggested in the Frames list</source>
+        <translation>
+            <numerusform>%n Bild in der Liste »Bilder« vorgeschlagen</numerusform>
+            <numerusform>%n Bilder in der Liste »Bilder« vorgeschlagen</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Tracking...</source>
+        <translation>Wird verfolgt …</translation>
+    </message>
+    <message>
+        <source>No annotated frame after this one in %1.</source>
+        <translation>Kein annotiertes Bild nach diesem in %1.</translation>
+    </message>
+    <message>
+        <source>No annotated frame before this one in %1.</source>
+        <translation>Kein annotiertes Bild vor diesem in %1.</translation>
+    </message>
+    <message>
+        <source>Tracking cancelled; the previous tracks are kept.</source>
+        <translation>Verfolgung abgebrochen; die bisherigen Verfolgungsergebnisse bleiben erhalten.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Tracked %n frame(s), %1 flagged, %2 frames/s</source>
+        <translation>
+            <numerusform>%n Bild verfolgt, %1 markiert, %2 Bilder/s</numerusform>
+            <numerusform>%n Bilder verfolgt, %1 markiert, %2 Bilder/s</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>dv::MainWindow</name>
@@ -564,10 +776,175 @@
     </message>
 </context>
 <context>
+    <name>dv::ModelEditor</name>
+    <message>
+        <source>&amp;Build Model</source>
+        <translation>Modell &amp;erstellen</translation>
+    </message>
+    <message>
+        <source>&amp;Reset to Mean</source>
+        <translation>Auf &amp;Mittelwert zurücksetzen</translation>
+    </message>
+    <message>
+        <source>The shape modes keep this much of the shape variance (the paper: 95%)</source>
+        <translation>Anteil der Formvarianz, den die Formmoden behalten (Originalarbeit: 95 %)</translation>
+    </message>
+    <message>
+        <source>Each appearance segment keeps this much of its variance (the paper: 95%)</source>
+        <translation>Anteil seiner Varianz, den jedes Erscheinungssegment behält (Originalarbeit: 95 %)</translation>
+    </message>
+    <message>
+        <source>Dimension of c, the combined parameters of each frame (the paper: 20)</source>
+        <translation>Dimension von c, den kombinierten Parametern jedes Bildes (Originalarbeit: 20)</translation>
+    </message>
+    <message>
+        <source> px</source>
+        <translation> px</translation>
+    </message>
+    <message>
+        <source>Resolution levels for fitting: more levels find the face from further away</source>
+        <translation>Auflösungsstufen für die Anpassung: Mit mehr Stufen wird das Gesicht auch von weiter entfernten Startpositionen aus gefunden</translation>
+    </message>
+    <message>
+        <source>Build settings</source>
+        <translation>Einstellungen für die Modellerstellung</translation>
+    </message>
+    <message>
+        <source>Shape variance:</source>
+        <translation>Formvarianz:</translation>
+    </message>
+    <message>
+        <source>Appearance variance:</source>
+        <translation>Erscheinungsvarianz:</translation>
+    </message>
+    <message>
+        <source>Combined modes (c):</source>
+        <translation>Kombinierte Moden (c):</translation>
+    </message>
+    <message>
+        <source>Pyramid levels:</source>
+        <translation>Pyramidenstufen:</translation>
+    </message>
+    <message>
+        <source>Model</source>
+        <translation>Modell</translation>
+    </message>
+    <message>
+        <source>Mode</source>
+        <translation>Mode</translation>
+    </message>
+    <message>
+        <source>Variance</source>
+        <translation>Varianz</translation>
+    </message>
+    <message>
+        <source>Cumulative</source>
+        <translation>Kumuliert</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Mode explorer&lt;/b&gt;: the model instance for the modes&apos; values, live</source>
+        <translation>&lt;b&gt;Moden-Explorer&lt;/b&gt;: die Modellinstanz zu den Werten der Moden, live</translation>
+    </message>
+    <message>
+        <source>No project is open.</source>
+        <translation>Kein Projekt geöffnet.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n annotated frame(s) in the project.</source>
+        <translation>
+            <numerusform>%n annotiertes Bild im Projekt.</numerusform>
+            <numerusform>%n annotierte Bilder im Projekt.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Annotate at least 3 frames in the landmarks editor to build a model.</source>
+        <translation>Annotieren Sie mindestens 3 Bilder im Landmarken-Editor, um ein Modell zu erstellen.</translation>
+    </message>
+    <message>
+        <source>Model %1</source>
+        <translation>Modell %1</translation>
+    </message>
+    <message>
+        <source>shape</source>
+        <translation>Form</translation>
+    </message>
+    <message>
+        <source>inner mouth</source>
+        <translation>Mundinneres</translation>
+    </message>
+    <message>
+        <source>face</source>
+        <translation>Gesicht</translation>
+    </message>
+    <message>
+        <source>combined</source>
+        <translation>kombiniert</translation>
+    </message>
+    <message>
+        <source>%1 %</source>
+        <translation>%1 %</translation>
+    </message>
+    <message>
+        <source>No model yet: build one from the annotated frames.</source>
+        <translation>Noch kein Modell: Erstellen Sie eines aus den annotierten Bildern.</translation>
+    </message>
+    <message>
+        <source>Shape %1</source>
+        <translation>Form %1</translation>
+    </message>
+    <message>
+        <source>Inner mouth %1</source>
+        <translation>Mundinneres %1</translation>
+    </message>
+    <message>
+        <source>Face %1</source>
+        <translation>Gesicht %1</translation>
+    </message>
+    <message>
+        <source>Combined c%1</source>
+        <translation>Kombiniert c%1</translation>
+    </message>
+    <message>
+        <source>Standard deviations of this mode, from -3 to +3</source>
+        <translation>Standardabweichungen dieser Mode, von -3 bis +3</translation>
+    </message>
+    <message>
+        <source>%1 sd</source>
+        <translation>%1 σ</translation>
+    </message>
+    <message>
+        <source>Building the appearance model...</source>
+        <translation>Das AAM wird erstellt …</translation>
+    </message>
+    <message>
+        <source>Building the model was cancelled.</source>
+        <translation>Die Modellerstellung wurde abgebrochen.</translation>
+    </message>
+    <message>
+        <source>Built the appearance model.</source>
+        <translation>Das AAM wurde erstellt.</translation>
+    </message>
+    <message>
+        <source>Width in pixels of the mean-shape mesh the appearance is sampled on</source>
+        <translation>Breite des Netzes der mittleren Form in Pixeln, auf dem die Erscheinung abgetastet wird</translation>
+    </message>
+    <message>
+        <source>Reference width:</source>
+        <translation>Referenzbreite:</translation>
+    </message>
+</context>
+<context>
     <name>dv::MoveBoundary</name>
     <message>
         <source>Move Boundary</source>
         <translation>Grenze verschieben</translation>
+    </message>
+</context>
+<context>
+    <name>dv::MoveLandmarks</name>
+    <message>
+        <source>Move Landmarks</source>
+        <translation>Landmarken verschieben</translation>
     </message>
 </context>
 <context>
@@ -635,6 +1012,19 @@
     <message>
         <source>Rename Interval</source>
         <translation>Intervall umbenennen</translation>
+    </message>
+</context>
+<context>
+    <name>dv::ResidualPlot</name>
+    <message>
+        <source>fit
+residual</source>
+        <translation>Anpassungs-
+residuum</translation>
+    </message>
+    <message>
+        <source>Not tracked yet</source>
+        <translation>Noch nicht verfolgt</translation>
     </message>
 </context>
 <context>
@@ -804,6 +1194,33 @@
     <message>
         <source>Annotation</source>
         <translation>Annotation</translation>
+    </message>
+    <message>
+        <source>%1 (%2 flagged)</source>
+        <translation>%1 (%2 markiert)</translation>
+    </message>
+    <message numerus="yes">
+        <source>tracked, %n frame(s) to check</source>
+        <translation>
+            <numerusform>verfolgt, %n Bild zu prüfen</numerusform>
+            <numerusform>verfolgt, %n Bilder zu prüfen</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>tracked</source>
+        <translation>verfolgt</translation>
+    </message>
+    <message>
+        <source>annotated</source>
+        <translation>annotiert</translation>
+    </message>
+    <message>
+        <source>Annotated</source>
+        <translation>Annotiert</translation>
+    </message>
+    <message>
+        <source>Tracked</source>
+        <translation>Verfolgt</translation>
     </message>
 </context>
 <context>
@@ -1258,6 +1675,202 @@
     <message>
         <source>Only the first N sentences</source>
         <translation>Nur die ersten N Sätze</translation>
+    </message>
+    <message>
+        <source>dvtool %1: no subcommand &apos;%2&apos;</source>
+        <translation>dvtool %1: unbekannter Unterbefehl »%2«</translation>
+    </message>
+    <message>
+        <source>--%1 needs a positive whole number, not &apos;%2&apos;</source>
+        <translation>--%1 erwartet eine positive ganze Zahl, nicht »%2«</translation>
+    </message>
+    <message numerus="yes">
+        <source>Annotated %n frame(s) from the sample corpus&apos;s ground truth (standing in for a person&apos;s clicks)</source>
+        <translation>
+            <numerusform>%n Bild aus den Referenzdaten des Beispielkorpus annotiert (anstelle der Klicks einer Person)</numerusform>
+            <numerusform>%n Bilder aus den Referenzdaten des Beispielkorpus annotiert (anstelle der Klicks einer Person)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>give .pts files or a folder of them, or --ground-truth</source>
+        <translation>.pts-Dateien, einen Ordner mit solchen Dateien oder --ground-truth angeben</translation>
+    </message>
+    <message>
+        <source>--utterance and --frame apply to one file</source>
+        <translation>--utterance und --frame gelten nur für eine einzelne Datei</translation>
+    </message>
+    <message>
+        <source>%1: the project has no utterance &apos;%2&apos;</source>
+        <translation>%1: Das Projekt hat keine Äußerung »%2«</translation>
+    </message>
+    <message>
+        <source>%1: utterance &apos;%2&apos; has no frame %3 (it has %4)</source>
+        <translation>%1: Äußerung »%2« hat kein Bild %3 (Anzahl der Bilder: %4)</translation>
+    </message>
+    <message numerus="yes">
+        <source>Imported %n landmark file(s)</source>
+        <translation>
+            <numerusform>%n Landmarkendatei importiert</numerusform>
+            <numerusform>%n Landmarkendateien importiert</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1: cannot be created</source>
+        <translation>%1: kann nicht angelegt werden</translation>
+    </message>
+    <message numerus="yes">
+        <source>Wrote %n landmark file(s) to %1</source>
+        <translation>
+            <numerusform>%n Landmarkendatei nach %1 geschrieben</numerusform>
+            <numerusform>%n Landmarkendateien nach %1 geschrieben</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>--%1 needs a fraction such as 0.95 or 95, not &apos;%2&apos;</source>
+        <translation>--%1 erwartet einen Anteil wie 0.95 oder 95, nicht »%2«</translation>
+    </message>
+    <message>
+        <source>Built model %1: %2</source>
+        <translation>Modell %1 erstellt: %2</translation>
+    </message>
+    <message>
+        <source>--png DIR is required</source>
+        <translation>--png DIR ist erforderlich</translation>
+    </message>
+    <message>
+        <source>the project has no appearance model; build one with &apos;dvtool aam build&apos;</source>
+        <translation>das Projekt hat kein AAM; eines mit »dvtool aam build« erstellen</translation>
+    </message>
+    <message numerus="yes">
+        <source>Wrote %n picture(s) of the modes of model %1 to %2</source>
+        <translation>
+            <numerusform>%n Abbildung der Moden von Modell %1 nach %2 geschrieben</numerusform>
+            <numerusform>%n Abbildungen der Moden von Modell %1 nach %2 geschrieben</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>the project has no utterance &apos;%1&apos;</source>
+        <translation>das Projekt hat keine Äußerung »%1«</translation>
+    </message>
+    <message>
+        <source>Tracked with model %1: %2</source>
+        <translation>Mit Modell %1 verfolgt: %2</translation>
+    </message>
+    <message>
+        <source>interrupted; nothing of this run was stored</source>
+        <translation>unterbrochen; von diesem Lauf wurde nichts gespeichert</translation>
+    </message>
+    <message>
+        <source>Import landmark annotations (.pts files, or the sample corpus&apos;s ground truth)</source>
+        <translation>Landmarken-Annotationen importieren (.pts-Dateien oder die Referenzdaten des Beispielkorpus)</translation>
+    </message>
+    <message>
+        <source>Imports landmark files into the project: files named UTTERANCE_FRAME.pts (as &apos;landmarks export&apos; writes them), or one file with --utterance and --frame. Files in the 34-point lips-and-jaw scheme are taken as they are; iBUG-68 files (300-W markup) are converted (points 2-15 and 48-67). With --ground-truth, frames of the synthetic sample corpus are annotated from its true landmarks instead, spread over utterances and mouth shapes.</source>
+        <translation>Importiert Landmarkendateien in das Projekt: Dateien namens UTTERANCE_FRAME.pts (wie »landmarks export« sie schreibt) oder eine einzelne Datei mit --utterance und --frame. Dateien im 34-Punkte-Schema für Lippen und Kiefer werden unverändert übernommen; iBUG-68-Dateien (300-W-Markup) werden umgerechnet (Punkte 2-15 und 48-67). Mit --ground-truth werden stattdessen Bilder des synthetischen Beispielkorpus anhand seiner exakten Landmarken annotiert, verteilt über Äußerungen und Mundformen.</translation>
+    </message>
+    <message>
+        <source>The utterance of a single file</source>
+        <translation>Die Äußerung einer einzelnen Datei</translation>
+    </message>
+    <message>
+        <source>The frame of a single file (from 0)</source>
+        <translation>Das Bild einer einzelnen Datei (ab 0 gezählt)</translation>
+    </message>
+    <message>
+        <source>Annotate sample-corpus frames from their ground truth</source>
+        <translation>Bilder des Beispielkorpus anhand ihrer Referenzdaten annotieren</translation>
+    </message>
+    <message>
+        <source>How many frames, with --ground-truth (default 30)</source>
+        <translation>Anzahl der Bilder bei --ground-truth (Standard: 30)</translation>
+    </message>
+    <message>
+        <source>Export landmark annotations as .pts files</source>
+        <translation>Landmarken-Annotationen als .pts-Dateien exportieren</translation>
+    </message>
+    <message>
+        <source>Writes every landmark annotation of the project (or of one utterance) to DIR as UTTERANCE_FRAME.pts in the 34-point scheme.</source>
+        <translation>Schreibt jede Landmarken-Annotation des Projekts (oder einer Äußerung) als UTTERANCE_FRAME.pts im 34-Punkte-Schema nach DIR.</translation>
+    </message>
+    <message>
+        <source>Only this utterance</source>
+        <translation>Nur diese Äußerung</translation>
+    </message>
+    <message>
+        <source>Suggest frames to annotate</source>
+        <translation>Bilder zum Annotieren vorschlagen</translation>
+    </message>
+    <message>
+        <source>Lists frames worth annotating by hand, spread over the utterances and over the mouth&apos;s appearance, one &apos;UTTERANCE FRAME&apos; per line.</source>
+        <translation>Listet Bilder auf, deren Annotation von Hand sich lohnt, verteilt über die Äußerungen und über die Erscheinung des Mundes, je Zeile ein »UTTERANCE FRAME«.</translation>
+    </message>
+    <message>
+        <source>How many (default 20)</source>
+        <translation>Anzahl (Standard: 20)</translation>
+    </message>
+    <message>
+        <source>Build the active appearance model from the annotated frames</source>
+        <translation>Das Active Appearance Model (AAM) aus den annotierten Bildern erstellen</translation>
+    </message>
+    <message>
+        <source>Builds the AAM of §4.1 from every annotated frame: shape model, two-segment appearance model (inner mouth and the rest) and the combined model whose parameters c describe each frame, and stores it in the project as its newest model.</source>
+        <translation>Erstellt aus allen annotierten Bildern das AAM nach §4.1: Formmodell, zweiteiliges Erscheinungsmodell (Mundinneres und der Rest) und das kombinierte Modell, dessen Parameter c jedes Bild beschreiben, und speichert es im Projekt als dessen neuestes Modell.</translation>
+    </message>
+    <message>
+        <source>Shape variance to keep (default 0.95)</source>
+        <translation>Zu behaltender Anteil der Formvarianz (Standard: 0.95)</translation>
+    </message>
+    <message>
+        <source>Appearance variance to keep per segment (default 0.95)</source>
+        <translation>Zu behaltender Anteil der Erscheinungsvarianz je Segment (Standard: 0.95)</translation>
+    </message>
+    <message>
+        <source>Dimension of c (default 20)</source>
+        <translation>Dimension von c (Standard: 20)</translation>
+    </message>
+    <message>
+        <source>Resolution levels for fitting (default 2)</source>
+        <translation>Auflösungsstufen für die Anpassung (Standard: 2)</translation>
+    </message>
+    <message>
+        <source>Draw pictures of the model&apos;s modes</source>
+        <translation>Abbildungen der Moden des Modells zeichnen</translation>
+    </message>
+    <message>
+        <source>Writes one picture per mode (shape, inner-mouth appearance, face appearance, combined) of the newest model: the mode at minus two standard deviations, the mean, and plus two.</source>
+        <translation>Schreibt je Mode des neuesten Modells (Form, Erscheinung des Mundinneren, Erscheinung des Gesichts, kombiniert) eine Abbildung: die Mode bei minus zwei Standardabweichungen, den Mittelwert und bei plus zwei.</translation>
+    </message>
+    <message>
+        <source>How many modes of each kind (default 3)</source>
+        <translation>Anzahl der Moden je Art (Standard: 3)</translation>
+    </message>
+    <message>
+        <source>Track utterances with the appearance model</source>
+        <translation>Äußerungen mit dem AAM verfolgen</translation>
+    </message>
+    <message>
+        <source>annotated</source>
+        <translation>annotiert</translation>
+    </message>
+    <message>
+        <source>tracked</source>
+        <translation>verfolgt</translation>
+    </message>
+    <message>
+        <source>flagged</source>
+        <translation>markiert</translation>
+    </message>
+    <message>
+        <source>%1: the file name does not give the utterance and frame (UTTERANCE_FRAME.pts); give --utterance and --frame</source>
+        <translation>%1: Der Dateiname nennt Äußerung und Bild nicht (UTTERANCE_FRAME.pts); --utterance und --frame angeben</translation>
+    </message>
+    <message>
+        <source>Width in pixels of the mean-shape mesh the appearance is sampled on (default 120)</source>
+        <translation>Breite des Netzes der mittleren Form in Pixeln, auf dem die Erscheinung abgetastet wird (Standard: 120)</translation>
+    </message>
+    <message>
+        <source>Fits the newest model to every frame of every utterance with video (or of the one given by --utterance), frame after frame from the nearest annotated frame, on all cores, and stores shape, c and residual per frame. Frames whose fit looks wrong are flagged.</source>
+        <translation>Passt das neueste Modell an jedes Bild jeder Äußerung mit Video (oder der mit --utterance angegebenen) an, Bild für Bild ausgehend vom nächstgelegenen annotierten Bild, auf allen Kernen, und speichert Form, c und Residuum je Bild. Bilder, deren Anpassung falsch aussieht, werden markiert.</translation>
     </message>
 </context>
 <context>

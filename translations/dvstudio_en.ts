@@ -409,6 +409,218 @@
         <source>Wrote %1</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>annotated</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>tracked, flagged</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>tracked</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>dv::LandmarkView</name>
+    <message>
+        <source>No video frame</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>dv::LandmarksEditor</name>
+    <message>
+        <source>Landmarks</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Frames</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> Frame </source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Previous Annotated</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Go to the previous annotated frame</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Next Annotated</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Go to the next annotated frame</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Play / Pause</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Play the video with the tracked mesh over it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Place Mean Shape</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Put the model&apos;s mean shape (or a default mouth) on this frame</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Copy Nearest</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Copy the annotation of the nearest annotated frame</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Fit AAM Here</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Fit the appearance model to this frame, as a start to correct</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Remove Annotation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Remove this frame&apos;s annotation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Suggest Frames</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Suggest frames to annotate, spread over utterances and mouth shapes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Track Utterance</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Track this utterance with the appearance model</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Track All</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Track every utterance, on all cores</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Mesh</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Show the model&apos;s triangles</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>frame %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>annotated (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>tracked, flagged (residual %1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>tracked (residual %1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not annotated</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>frame %1 · annotated (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>frame %1 · flagged, residual %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>suggested: %1, frame %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>There is no annotated frame to copy yet.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Copy Nearest Annotation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>There is no appearance model yet: build one in the model editor.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Place a shape first (Place Mean Shape), then fit from it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Fitted in %1 iterations, residual %2%3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> (looks wrong: correct it)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Looking for frames worth annotating...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%n frame(s) suggested in the Frames list</source>
+        <translation>
+            <numerusform>%n frame suggested in the Frames list</numerusform>
+            <numerusform>%n frames suggested in the Frames list</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Tracking...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No annotated frame after this one in %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No annotated frame before this one in %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tracking cancelled; the previous tracks are kept.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Tracked %n frame(s), %1 flagged, %2 frames/s</source>
+        <translation>
+            <numerusform>Tracked %n frame, %1 flagged, %2 frames/s</numerusform>
+            <numerusform>Tracked %n frames, %1 flagged, %2 frames/s</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>dv::MainWindow</name>
@@ -564,9 +776,174 @@
     </message>
 </context>
 <context>
+    <name>dv::ModelEditor</name>
+    <message>
+        <source>&amp;Build Model</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Reset to Mean</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The shape modes keep this much of the shape variance (the paper: 95%)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Each appearance segment keeps this much of its variance (the paper: 95%)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Dimension of c, the combined parameters of each frame (the paper: 20)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> px</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Resolution levels for fitting: more levels find the face from further away</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Build settings</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Shape variance:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Appearance variance:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Combined modes (c):</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pyramid levels:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Model</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Mode</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Variance</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cumulative</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Mode explorer&lt;/b&gt;: the model instance for the modes&apos; values, live</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No project is open.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%n annotated frame(s) in the project.</source>
+        <translation>
+            <numerusform>%n annotated frame in the project.</numerusform>
+            <numerusform>%n annotated frames in the project.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Annotate at least 3 frames in the landmarks editor to build a model.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Model %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>shape</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>inner mouth</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>face</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>combined</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 %</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No model yet: build one from the annotated frames.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Shape %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Inner mouth %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Face %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Combined c%1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Standard deviations of this mode, from -3 to +3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 sd</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Building the appearance model...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Building the model was cancelled.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Built the appearance model.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Width in pixels of the mean-shape mesh the appearance is sampled on</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reference width:</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>dv::MoveBoundary</name>
     <message>
         <source>Move Boundary</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>dv::MoveLandmarks</name>
+    <message>
+        <source>Move Landmarks</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -634,6 +1011,18 @@
     <name>dv::RenameInterval</name>
     <message>
         <source>Rename Interval</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>dv::ResidualPlot</name>
+    <message>
+        <source>fit
+residual</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Not tracked yet</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -803,6 +1192,33 @@
     </message>
     <message>
         <source>Annotation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (%2 flagged)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>tracked, %n frame(s) to check</source>
+        <translation>
+            <numerusform>tracked, %n frame to check</numerusform>
+            <numerusform>tracked, %n frames to check</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>tracked</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>annotated</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Annotated</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tracked</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1257,6 +1673,202 @@
     </message>
     <message>
         <source>Only the first N sentences</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>dvtool %1: no subcommand &apos;%2&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--%1 needs a positive whole number, not &apos;%2&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Annotated %n frame(s) from the sample corpus&apos;s ground truth (standing in for a person&apos;s clicks)</source>
+        <translation>
+            <numerusform>Annotated %n frame from the sample corpus&apos;s ground truth (standing in for a person&apos;s clicks)</numerusform>
+            <numerusform>Annotated %n frames from the sample corpus&apos;s ground truth (standing in for a person&apos;s clicks)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>give .pts files or a folder of them, or --ground-truth</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--utterance and --frame apply to one file</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: the project has no utterance &apos;%2&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: utterance &apos;%2&apos; has no frame %3 (it has %4)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Imported %n landmark file(s)</source>
+        <translation>
+            <numerusform>Imported %n landmark file</numerusform>
+            <numerusform>Imported %n landmark files</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1: cannot be created</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Wrote %n landmark file(s) to %1</source>
+        <translation>
+            <numerusform>Wrote %n landmark file to %1</numerusform>
+            <numerusform>Wrote %n landmark files to %1</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>--%1 needs a fraction such as 0.95 or 95, not &apos;%2&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Built model %1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--png DIR is required</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the project has no appearance model; build one with &apos;dvtool aam build&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Wrote %n picture(s) of the modes of model %1 to %2</source>
+        <translation>
+            <numerusform>Wrote %n picture of the modes of model %1 to %2</numerusform>
+            <numerusform>Wrote %n pictures of the modes of model %1 to %2</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>the project has no utterance &apos;%1&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tracked with model %1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>interrupted; nothing of this run was stored</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Import landmark annotations (.pts files, or the sample corpus&apos;s ground truth)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Imports landmark files into the project: files named UTTERANCE_FRAME.pts (as &apos;landmarks export&apos; writes them), or one file with --utterance and --frame. Files in the 34-point lips-and-jaw scheme are taken as they are; iBUG-68 files (300-W markup) are converted (points 2-15 and 48-67). With --ground-truth, frames of the synthetic sample corpus are annotated from its true landmarks instead, spread over utterances and mouth shapes.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The utterance of a single file</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The frame of a single file (from 0)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Annotate sample-corpus frames from their ground truth</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>How many frames, with --ground-truth (default 30)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export landmark annotations as .pts files</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Writes every landmark annotation of the project (or of one utterance) to DIR as UTTERANCE_FRAME.pts in the 34-point scheme.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Only this utterance</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Suggest frames to annotate</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Lists frames worth annotating by hand, spread over the utterances and over the mouth&apos;s appearance, one &apos;UTTERANCE FRAME&apos; per line.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>How many (default 20)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Build the active appearance model from the annotated frames</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Builds the AAM of §4.1 from every annotated frame: shape model, two-segment appearance model (inner mouth and the rest) and the combined model whose parameters c describe each frame, and stores it in the project as its newest model.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Shape variance to keep (default 0.95)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Appearance variance to keep per segment (default 0.95)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Dimension of c (default 20)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Resolution levels for fitting (default 2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Draw pictures of the model&apos;s modes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Writes one picture per mode (shape, inner-mouth appearance, face appearance, combined) of the newest model: the mode at minus two standard deviations, the mean, and plus two.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>How many modes of each kind (default 3)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Track utterances with the appearance model</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>annotated</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>tracked</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>flagged</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: the file name does not give the utterance and frame (UTTERANCE_FRAME.pts); give --utterance and --frame</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Width in pixels of the mean-shape mesh the appearance is sampled on (default 120)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Fits the newest model to every frame of every utterance with video (or of the one given by --utterance), frame after frame from the nearest annotated frame, on all cores, and stores shape, c and residual per frame. Frames whose fit looks wrong are flagged.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -85,7 +85,7 @@ int runLandmarksImport(Invocation &inv)
             if (!explicitFrame) {
                 const auto m = named.match(QFileInfo(file).completeBaseName());
                 if (!m.hasMatch())
-                    return inv.fail(Tr::tr("%1: the file name does not say the utterance and frame "
+                    return inv.fail(Tr::tr("%1: the file name does not give the utterance and frame "
                                            "(UTTERANCE_FRAME.pts); give --utterance and --frame")
                                         .arg(file));
                 utterance = m.captured(1);
@@ -331,7 +331,7 @@ void registerAamCommands(Cli &cli)
                Tr::tr("Appearance variance to keep per segment (default 0.95)")},
               {QStringLiteral("modes"), QChar(), QStringLiteral("N"), Tr::tr("Dimension of c (default 20)")},
               {QStringLiteral("reference-width"), QChar(), QStringLiteral("PX"),
-               Tr::tr("Width of the reference frame's mesh in pixels (default 120)")},
+               Tr::tr("Width in pixels of the mean-shape mesh the appearance is sampled on (default 120)")},
               {QStringLiteral("levels"), QChar(), QStringLiteral("N"), Tr::tr("Resolution levels for fitting (default 2)")}},
              1,
              1,
@@ -349,7 +349,7 @@ void registerAamCommands(Cli &cli)
     cli.add({QStringLiteral("track"),
              Tr::tr("Track utterances with the appearance model"),
              QStringLiteral("PROJECT"),
-             Tr::tr("Fits the newest model to every frame of every utterance with video (or one), frame after frame "
+             Tr::tr("Fits the newest model to every frame of every utterance with video (or of the one given by --utterance), frame after frame "
                     "from the nearest annotated frame, on all cores, and stores shape, c and residual per frame. "
                     "Frames whose fit looks wrong are flagged."),
              {{QStringLiteral("utterance"), QChar(), QStringLiteral("NAME"), Tr::tr("Only this utterance")},

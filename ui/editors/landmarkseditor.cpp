@@ -366,9 +366,8 @@ void LandmarksEditor::stepAnnotated(int direction)
             if (it->frame < mFrame)
                 return goToFrame(it->frame);
     }
-    emit statusMessage(tr("No annotated frame %1 this one in %2.")
-                           .arg(direction > 0 ? tr("after") : tr("before"))
-                           .arg(mUtteranceBox->currentText()));
+    emit statusMessage(direction > 0 ? tr("No annotated frame after this one in %1.").arg(mUtteranceBox->currentText())
+                                     : tr("No annotated frame before this one in %1.").arg(mUtteranceBox->currentText()));
 }
 
 void LandmarksEditor::applyShape(const Shape2d &shape, const std::string &source, const QString &text)
@@ -533,10 +532,9 @@ void LandmarksEditor::track(const std::vector<std::int64_t> &utterances)
     if (r == TaskResult::Failed)
         emit statusMessage(error);
     else if (r == TaskResult::Cancelled)
-        emit statusMessage(tr("Tracking cancelled; the tracks of before are kept."));
+        emit statusMessage(tr("Tracking cancelled; the previous tracks are kept."));
     else
-        emit statusMessage(tr("Tracked %1 frames, %2 flagged, %3 frames/s")
-                               .arg(summary.frames)
+        emit statusMessage(tr("Tracked %n frame(s), %1 flagged, %2 frames/s", nullptr, int(summary.frames))
                                .arg(summary.flagged)
                                .arg(summary.seconds > 0 ? summary.frames / summary.seconds : 0.0, 0, 'f', 0));
 }

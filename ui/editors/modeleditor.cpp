@@ -54,7 +54,7 @@ ModelEditor::ModelEditor(QObject *parent)
     mReference->setRange(24, 1000);
     mReference->setValue(defaults.referenceWidth);
     mReference->setSuffix(tr(" px"));
-    mReference->setToolTip(tr("Width of the mesh in the reference frame the appearance is sampled in"));
+    mReference->setToolTip(tr("Width in pixels of the mean-shape mesh the appearance is sampled on"));
     mLevels->setRange(1, 4);
     mLevels->setValue(defaults.levels);
     mLevels->setToolTip(tr("Resolution levels for fitting: more levels find the face from further away"));
@@ -65,7 +65,7 @@ ModelEditor::ModelEditor(QObject *parent)
     form->addRow(tr("Shape variance:"), mShapeVariance);
     form->addRow(tr("Appearance variance:"), mAppearanceVariance);
     form->addRow(tr("Combined modes (c):"), mCombined);
-    form->addRow(tr("Reference frame:"), mReference);
+    form->addRow(tr("Reference width:"), mReference);
     form->addRow(tr("Pyramid levels:"), mLevels);
     form->addRow(mBuild);
     mStatus->setWordWrap(true);

@@ -10,7 +10,7 @@ const LandmarkScheme &LandmarkScheme::lipsAndJaw34()
         LandmarkContour jaw{"jaw", {}, false};
         for (int i = 0; i < 14; ++i) {
             s.mPointNames.push_back("jaw " + std::to_string(i + 1));
-            s.mIbug.push_back(2 + i);
+            s.mIbug.push_back(1.0 + 14.0 * i / 13.0);
             jaw.points.push_back(i);
         }
         LandmarkContour outer{"outer lip", {}, true};

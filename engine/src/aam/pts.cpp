@@ -3,6 +3,8 @@
 #include "dv/core/error.h"
 #include "io/textcodec.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 namespace dv::aam {
@@ -80,10 +82,14 @@ Shape2d fromIbug68(const Shape2d &ibug, const LandmarkScheme &scheme)
         throw Error("an iBUG-68 markup has 68 points, not " + std::to_string(ibug.size()));
     Shape2d out;
     for (int i = 0; i < scheme.pointCount(); ++i) {
-        const int k = scheme.ibugIndex(i);
-        if (k < 0 || k >= 68)
+        const double t = scheme.ibugPosition(i);
+        if (t < 0 || t > 67)
             throw Error("the scheme " + scheme.name() + " does not map onto iBUG-68");
-        out.push_back(ibug[std::size_t(k)]);
+        // Between two neighbouring iBUG points, on the straight line joining them.
+        const auto k = std::size_t(std::floor(t));
+        const double f = t - double(k);
+        const Point2d a = ibug[k], b = ibug[std::min<std::size_t>(k + 1, 67)];
+        out.push_back(f == 0 ? a : Point2d{a.x + f * (b.x - a.x), a.y + f * (b.y - a.y)});
     }
     return out;
 }

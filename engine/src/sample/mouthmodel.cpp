@@ -29,8 +29,8 @@ namespace {
 
 // The rest positions of the 17 points of a full iBUG jaw line, on a squarish curve round
 // the chin (a superellipse, so the face is broad at the mouth and the chin is not
-// pointed); the scheme keeps iBUG points 2..15, which reach up to the level of the
-// upper lip on one side and above it on the other, as on a real face.
+// pointed). The scheme's 14 jaw points lie evenly between iBUG points 1 and 15, which
+// reach up above the upper lip on both sides.
 Point2 jawRest(double s)
 {
     const double phi = s * 1.85;
@@ -95,8 +95,8 @@ MouthShape mouthShape(const Articulation &a, const HeadPose &pose, const FrameLa
 
     // Landmarks, in the scheme's order.
     int k = 0;
-    for (int i = 2; i <= 15; ++i) {
-        const double s = (i - 8) / 8.0;
+    for (int i = 0; i < 14; ++i) {
+        const double s = (1.0 + 14.0 * i / 13.0 - 8.0) / 8.0; // LandmarkScheme::ibugPosition
         Point2 p = jawRest(s);
         const double w = std::clamp((p.y + 0.45) / 1.4, 0.0, 1.0);
         p.y += 1.1 * jawDrop * w;

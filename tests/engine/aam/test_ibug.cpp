@@ -50,9 +50,13 @@ TEST_P(IbugFiles, LandOnTheLipsAndJawOfThePhoto)
     ASSERT_EQ(ibug.size(), 68u);
     const Shape2d s = readPtsForScheme(pts, scheme);
     ASSERT_EQ(int(s.size()), scheme.pointCount());
-    // The mapping: point i of the scheme is iBUG point ibugIndex(i).
-    EXPECT_EQ(s[0], ibug[2]);
-    EXPECT_EQ(s[6], ibug[8]); // the chin
+    // The mapping: the jaw runs evenly from iBUG 1 to iBUG 15, the lips are 48..67.
+    EXPECT_EQ(s[0], ibug[1]);
+    EXPECT_EQ(s[13], ibug[15]);
+    // Jaw point 6 lies at position 1 + 6 * 14/13, between iBUG 7 and iBUG 8.
+    const double f = 1.0 + 6.0 * 14.0 / 13.0 - 7.0;
+    EXPECT_NEAR(s[6].x, ibug[7].x + f * (ibug[8].x - ibug[7].x), 1e-9);
+    EXPECT_NEAR(s[6].y, ibug[7].y + f * (ibug[8].y - ibug[7].y), 1e-9);
     EXPECT_EQ(s[14], ibug[48]);
     EXPECT_EQ(s[33], ibug[67]);
 
@@ -70,7 +74,8 @@ TEST_P(IbugFiles, LandOnTheLipsAndJawOfThePhoto)
     for (int i : scheme.innerLip())
         EXPECT_GE(cv::pointPolygonTest(outer, cv::Point2f(float(s[std::size_t(i)].x), float(s[std::size_t(i)].y)), true), -1.5)
             << name << ": inner lip point " << i << " outside the outer lip";
-    EXPECT_GT(s[std::size_t(scheme.chin())].y, mouth.y + 0.5 * width);
+    const double chinY = (s[std::size_t(scheme.chinLeft())].y + s[std::size_t(scheme.chinRight())].y) / 2;
+    EXPECT_GT(chinY, mouth.y + 0.5 * width);
     EXPECT_LT(s[0].x, left.x);
     EXPECT_GT(s[13].x, right.x);
 

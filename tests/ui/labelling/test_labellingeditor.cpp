@@ -93,11 +93,14 @@ void test_LabellingEditor::dragBoundaryIsOneUndoStepAndStored()
     const int b = 5; // between "t" of "set" and "w" of "white"
     const double original = before.boundaryTime(b);
     const QPoint from = boundaryPoint(kPhones, b);
-    const QPoint to = from + QPoint(30, 0);
+    // Two thirds of the way to the next boundary (a drag never passes a neighbour).
+    const double target = original + 2.0 / 3.0 * (before.boundaryTime(b + 1) - original);
+    const QPoint to(int(std::lround(mTimeline->timeToX(target))), from.y());
+    QVERIFY(to.x() - from.x() >= 20);
 
     QTest::mousePress(mTimeline, Qt::LeftButton, {}, from);
-    QTest::mouseMove(mTimeline, from + QPoint(10, 0));
-    QTest::mouseMove(mTimeline, from + QPoint(20, 0));
+    QTest::mouseMove(mTimeline, from + QPoint(8, 0));
+    QTest::mouseMove(mTimeline, from + QPoint(16, 0));
     QTest::mouseMove(mTimeline, to);
     QTest::mouseRelease(mTimeline, Qt::LeftButton, {}, to);
 

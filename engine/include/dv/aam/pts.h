@@ -7,7 +7,8 @@
 //   ...
 //   }
 // The scheme's own files have the same layout with its number of points. iBUG-68 files
-// convert to the 34-point lips-and-jaw scheme by taking points 2..15 and 48..67.
+// convert to the 34-point lips-and-jaw scheme by taking the jaw from
+// point 1 to point 15 (resampled to 14 even steps) and the lips, points 48..67.
 
 #include "dv/aam/landmarkscheme.h"
 #include "dv/core/geometry.h"
