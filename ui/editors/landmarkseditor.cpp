@@ -19,6 +19,7 @@
 #include <QSlider>
 #include <QSpinBox>
 #include <QSplitter>
+#include <QStyle>
 #include <QToolBar>
 #include <QUndoStack>
 #include <QVBoxLayout>
@@ -144,6 +145,9 @@ LandmarksEditor::LandmarksEditor(QObject *parent)
     });
 
     mDock->setWidget(mFrames);
+    // Wide enough for the longest usual entry, so the list needs no horizontal scrolling.
+    mFrames->setMinimumWidth(mFrames->fontMetrics().horizontalAdvance(tr("frame %1 · annotated (%2)").arg(9999).arg(QStringLiteral("ground truth"))) +
+                             mFrames->style()->pixelMetric(QStyle::PM_ScrollBarExtent) + 16);
     connect(mFrames, &QListWidget::itemActivated, this, [this](QListWidgetItem *item) {
         if (!mDocument)
             return;

@@ -16,6 +16,7 @@
 #include <QSlider>
 #include <QSpinBox>
 #include <QSplitter>
+#include <QStyle>
 #include <QTableWidget>
 #include <QVBoxLayout>
 
@@ -72,7 +73,11 @@ ModelEditor::ModelEditor(QObject *parent)
     mStatus->setTextInteractionFlags(Qt::TextSelectableByMouse);
     mModes->setHorizontalHeaderLabels({tr("Model"), tr("Mode"), tr("Variance"), tr("Cumulative")});
     mModes->verticalHeader()->hide();
+    mModes->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    mModes->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     mModes->horizontalHeader()->setStretchLastSection(true);
+    mModes->setAlternatingRowColors(true);
+    mModes->setSelectionBehavior(QAbstractItemView::SelectRows);
     mModes->setEditTriggers(QAbstractItemView::NoEditTriggers);
     auto *left = new QWidget;
     auto *leftLayout = new QVBoxLayout(left);
@@ -185,6 +190,12 @@ void ModelEditor::refresh()
         }
     }
     mStatus->setText(status);
+    // The whole table in view across: the pane is as wide as its columns.
+    mModes->resizeColumnsToContents();
+    int width = 2 * mModes->frameWidth() + mModes->style()->pixelMetric(QStyle::PM_ScrollBarExtent) + 4;
+    for (int c = 0; c < mModes->columnCount(); ++c)
+        width += mModes->horizontalHeader()->sectionSize(c);
+    mModes->setMinimumWidth(width);
     rebuildSliders();
 }
 
@@ -200,6 +211,7 @@ void ModelEditor::rebuildSliders()
     const aam::ProjectModel *m = mDocument ? mDocument->model() : nullptr;
     mReset->setEnabled(m != nullptr);
     if (!m) {
+        mSliderBox->setMinimumHeight(0);
         mView->setPlaceholder(mDocument ? tr("No model yet: build one from the annotated frames.") : QString());
         return;
     }
@@ -223,6 +235,9 @@ void ModelEditor::rebuildSliders()
             grid->addWidget(name, row, 0);
             grid->addWidget(slider, row, 1);
             grid->addWidget(value, row, 2);
+            // Shown now, not at the next event loop turn, so a grab right after sees them.
+            for (QWidget *w : {static_cast<QWidget *>(name), static_cast<QWidget *>(slider), static_cast<QWidget *>(value)})
+                w->show();
             ++row;
             mSliders.push_back({kind, i, slider, value});
             connect(slider, &QSlider::valueChanged, this, [this, value](int v) {
@@ -231,6 +246,8 @@ void ModelEditor::rebuildSliders()
             });
         }
     }
+    // Rows at their natural height: the scroll area scrolls rather than squeezing them.
+    mSliderBox->setMinimumHeight(grid->sizeHint().height());
     renderInstance();
 }
 
