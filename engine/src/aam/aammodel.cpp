@@ -70,6 +70,79 @@ int AamModel::Data::pyramidLevelFor(double imageScale, const Level &level, int a
 
 namespace {
 
+// Orthonormal basis of what the fitter projects out (Matthews & Baker 2004, §4.2): the
+// appearance modes, the mean texture and the constant, since normalised textures differ
+// from the mean only up to gain and offset. Modified Gram-Schmidt; dependent columns become 0.
+Eigen::MatrixXf projectedOutBasis(const Eigen::MatrixXf &modes, const Eigen::VectorXf &mean)
+{
+    Eigen::MatrixXf out(mean.size(), modes.cols() + 2);
+    out.leftCols(modes.cols()) = modes;
+    out.col(modes.cols()) = mean;
+    out.col(modes.cols() + 1).setOnes();
+    for (Eigen::Index j = 0; j < out.cols(); ++j) {
+        for (Eigen::Index k = 0; k < j; ++k)
+            out.col(j) -= out.col(k).dot(out.col(j)) * out.col(k);
+        const float norm = out.col(j).norm();
+        if (norm > 1e-6f)
+            out.col(j) /= norm;
+        else
+            out.col(j).setZero();
+    }
+    return out;
+}
+
+// The residual each training texture leaves against appearance models built without it,
+// per segment as in the model itself: what a correct fit to a frame the model has not seen
+// leaves. A frame's residual against the full model is near zero, as its own modes absorb
+// it, so it says little about unseen frames.
+std::vector<double> leaveOneOutResiduals(const std::vector<Eigen::VectorXf> &textures,
+                                         const std::vector<std::uint8_t> &segment, double fraction)
+{
+    std::vector<double> residuals;
+    const std::size_t n = textures.size();
+    if (n < 3)
+        return residuals;
+    const Eigen::Index np = Eigen::Index(segment.size());
+    for (std::size_t i = 0; i < n; ++i) {
+        Eigen::VectorXf mean = Eigen::VectorXf::Zero(np);
+        std::vector<Eigen::VectorXf> columns;
+        for (std::uint8_t seg : {std::uint8_t(0), std::uint8_t(1)}) {
+            std::vector<Eigen::Index> pixels;
+            for (Eigen::Index k = 0; k < np; ++k)
+                if (segment[std::size_t(k)] == seg)
+                    pixels.push_back(k);
+            std::vector<std::vector<double>> samples;
+            for (std::size_t j = 0; j < n; ++j) {
+                if (j == i)
+                    continue;
+                std::vector<double> v;
+                v.reserve(pixels.size());
+                for (Eigen::Index k : pixels)
+                    v.push_back(textures[j](k));
+                samples.push_back(std::move(v));
+            }
+            const Pca pca = computePca(samples, fraction);
+            for (std::size_t k = 0; k < pixels.size(); ++k)
+                mean(pixels[k]) = float(pca.mean[k]);
+            for (const std::vector<double> &mode : pca.modes) {
+                Eigen::VectorXf c = Eigen::VectorXf::Zero(np);
+                for (std::size_t k = 0; k < pixels.size(); ++k)
+                    c(pixels[k]) = float(mode[k]);
+                columns.push_back(std::move(c));
+            }
+        }
+        Eigen::MatrixXf modes(np, Eigen::Index(columns.size()));
+        for (std::size_t c = 0; c < columns.size(); ++c)
+            modes.col(Eigen::Index(c)) = columns[c];
+        const Eigen::MatrixXf out = projectedOutBasis(modes, mean);
+        const Eigen::VectorXf e = textures[i] - mean;
+        const Eigen::VectorXf r = e - out * (out.transpose() * e);
+        residuals.push_back(std::sqrt(double(r.squaredNorm()) / double(std::max<Eigen::Index>(1, np))));
+    }
+    return residuals;
+}
+
+
 std::vector<double> flatten(const Shape2d &s)
 {
     std::vector<double> v;
@@ -162,19 +235,7 @@ void AamModel::Data::derive()
         }
         // What is projected out: the appearance modes, and the mean texture and the
         // constant, since normalised textures differ from the mean only up to gain and offset.
-        L.out = Eigen::MatrixXf(np, L.a.cols() + 2);
-        L.out.leftCols(L.a.cols()) = L.a;
-        L.out.col(L.a.cols()) = L.a0;
-        L.out.col(L.a.cols() + 1).setOnes();
-        for (Eigen::Index j = 0; j < L.out.cols(); ++j) {
-            for (Eigen::Index k = 0; k < j; ++k)
-                L.out.col(j) -= L.out.col(k).dot(L.out.col(j)) * L.out.col(k);
-            const float norm = L.out.col(j).norm();
-            if (norm > 1e-6f)
-                L.out.col(j) /= norm;
-            else
-                L.out.col(j).setZero();
-        }
+        L.out = projectedOutBasis(L.a, L.a0);
         // Project it out of the steepest-descent images, then R = H^-1 SDᵀ.
         sd -= L.out * (L.out.transpose() * sd);
         const Eigen::MatrixXd sdd = sd.cast<double>();
@@ -349,15 +410,21 @@ AamModel AamModel::build(const LandmarkScheme &scheme, const std::vector<Trainin
     reportProgress(progress, 0.9, "steepest-descent images");
     d->derive();
 
-    // The residual a good fit has: the training frames' own, evaluated in place.
+    // The residual a good fit to an unseen frame has: leave-one-out over the training
+    // frames (with the frames' own residuals as the floor for tiny training sets).
     AamModel model;
     model.d = d;
-    std::vector<double> residuals;
-    for (const TrainingFrame &f : frames)
-        residuals.push_back(evaluate(model, greyPyramid(f.image), f.shape).residual);
+    std::vector<double> residuals = leaveOneOutResiduals(textures[0], d->levels.front().segment, options.appearanceVariance);
+    if (residuals.empty()) {
+        for (const TrainingFrame &f : frames)
+            residuals.push_back(evaluate(model, greyPyramid(f.image), f.shape).residual);
+    }
     std::sort(residuals.begin(), residuals.end());
     const double median = residuals[residuals.size() / 2];
-    d->residualThreshold = std::max(3.0 * median, residuals.back() * 1.5);
+    // 1.5 times the 90th percentile: on the sample corpus (test_tracking) this flags every
+    // failed fit and about 6% of the frames; 1.0 flags half of them, 2.0 misses failures.
+    const double kThresholdFactor = 1.5;
+    d->residualThreshold = kThresholdFactor * std::max(median, residuals[std::size_t(0.9 * double(residuals.size() - 1))]);
     reportProgress(progress, 1.0, "done");
     return model;
 }

@@ -182,6 +182,30 @@ TEST(AamTracking, SampleCorpusUnseenUtterancesWithinTwoPercentOfMouthWidth)
                         tracks[0][k].flagged ? " flagged" : "", tracks[0][k].reinitialised ? " reinit" : "");
         }
     }
+    // The flags: a frame whose worst point is off by more than 5% of the mouth width is a
+    // failed fit; how many of those are flagged, and how many flags are false alarms.
+    int frameCount = 0, failures = 0, failuresFlagged = 0, flagged = 0, falseAlarms = 0;
+    double worstUnflagged = 0;
+    for (std::size_t i = 0; i < tracks.size(); ++i) {
+        const auto &gt = truth[trainingUtterances + i];
+        for (std::size_t k = 0; k < gt.size(); ++k) {
+            Errors frame;
+            addErrors(frame, tracks[i][k].shape, gt[k]);
+            const double worst = frame.quantile(1.0);
+            const bool failed = worst > 0.05;
+            ++frameCount;
+            failures += failed;
+            flagged += tracks[i][k].flagged;
+            failuresFlagged += failed && tracks[i][k].flagged;
+            falseAlarms += !failed && tracks[i][k].flagged;
+            if (!tracks[i][k].flagged)
+                worstUnflagged = std::max(worstUnflagged, worst);
+        }
+    }
+    std::printf("flags: %d of %d frames flagged; %d frames failed (worst point > 5%% of the mouth width), %d of them "
+                "flagged; %d false alarms; worst unflagged frame %.2f%%\n",
+                flagged, frameCount, failures, failuresFlagged, falseAlarms, 100 * worstUnflagged);
+
     const double median = aam.quantile(0.5), p95 = aam.quantile(0.95);
     std::printf("AAM point error, %% of mouth width: median %.2f%%, 95th percentile %.2f%% (%zu points)\n",
                 100 * median, 100 * p95, aam.values.size());
@@ -189,4 +213,7 @@ TEST(AamTracking, SampleCorpusUnseenUtterancesWithinTwoPercentOfMouthWidth)
                 100 * lk.quantile(0.95));
     EXPECT_LT(median, 0.02);
     EXPECT_LT(p95, 0.05);
+    // Flags a person can act on: every failure among them, and few enough to look at.
+    EXPECT_EQ(failuresFlagged, failures);
+    EXPECT_LT(flagged, frameCount / 10);
 }
