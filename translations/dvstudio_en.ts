@@ -1764,7 +1764,7 @@ residual</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Imports landmark files into the project: files named UTTERANCE_FRAME.pts (as &apos;landmarks export&apos; writes them), or one file with --utterance and --frame. Files in the 34-point lips-and-jaw scheme are taken as they are; iBUG-68 files (300-W markup) are converted (points 2-15 and 48-67). With --ground-truth, frames of the synthetic sample corpus are annotated from its true landmarks instead, spread over utterances and mouth shapes.</source>
+        <source>Imports landmark files into the project: files named UTTERANCE_FRAME.pts (as &apos;landmarks export&apos; writes them), or one file with --utterance and --frame. Files in the 34-point lips-and-jaw scheme are taken as they are; iBUG-68 files (300-W markup) are converted (the lips are points 48-67, the jaw is resampled evenly from points 1-15). With --ground-truth, frames of the synthetic sample corpus are annotated from its true landmarks instead, spread over utterances and mouth shapes.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>

@@ -291,8 +291,8 @@ void registerAamCommands(Cli &cli)
              QStringLiteral("PROJECT [FILE.pts... | FOLDER]"),
              Tr::tr("Imports landmark files into the project: files named UTTERANCE_FRAME.pts (as 'landmarks export' "
                     "writes them), or one file with --utterance and --frame. Files in the 34-point lips-and-jaw "
-                    "scheme are taken as they are; iBUG-68 files (300-W markup) are converted (points 2-15 and "
-                    "48-67). With --ground-truth, frames of the synthetic sample corpus are annotated from its true "
+                    "scheme are taken as they are; iBUG-68 files (300-W markup) are converted (the lips are "
+                    "points 48-67, the jaw is resampled evenly from points 1-15). With --ground-truth, frames of the synthetic sample corpus are annotated from its true "
                     "landmarks instead, spread over utterances and mouth shapes."),
              {{QStringLiteral("utterance"), QChar(), QStringLiteral("NAME"), Tr::tr("The utterance of a single file")},
               {QStringLiteral("frame"), QChar(), QStringLiteral("N"), Tr::tr("The frame of a single file (from 0)")},

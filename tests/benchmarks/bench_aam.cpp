@@ -1,7 +1,7 @@
 // AAM fitting and tracking speed. Run: bench_aam [--benchmark_filter=...]
 //
 // The model: built from 30 rendered sample-corpus frames (320x240) with the default
-// options (reference frame 120 px wide, about 6,700 mesh pixels, 2 levels, up to 15
+// options (reference frame 120 px wide, about 7,900 mesh pixels, 2 levels, up to 15
 // iterations per level). Figures: BM_Fit fits one frame from the previous frame's true
 // shape (what tracking does per frame), one thread; BM_Track tracks 8 utterances of
 // video (about 700 frames, decoding included) on 1 and on 2 threads.
