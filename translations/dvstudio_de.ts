@@ -1872,6 +1872,10 @@ residuum</translation>
         <source>Fits the newest model to every frame of every utterance with video (or of the one given by --utterance), frame after frame from the nearest annotated frame, on all cores, and stores shape, c and residual per frame. Frames whose fit looks wrong are flagged.</source>
         <translation>Passt das neueste Modell an jedes Bild jeder Äußerung mit Video (oder der mit --utterance angegebenen) an, Bild für Bild ausgehend vom nächstgelegenen annotierten Bild, auf allen Kernen, und speichert Form, c und Residuum je Bild. Bilder, deren Anpassung falsch aussieht, werden markiert.</translation>
     </message>
+    <message>
+        <source>Against the sample corpus&apos;s ground truth: %1</source>
+        <translation>Verglichen mit den Referenzdaten des Beispielkorpus: %1</translation>
+    </message>
 </context>
 <context>
     <name>main</name>

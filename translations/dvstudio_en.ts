@@ -1871,6 +1871,10 @@ residual</source>
         <source>Fits the newest model to every frame of every utterance with video (or of the one given by --utterance), frame after frame from the nearest annotated frame, on all cores, and stores shape, c and residual per frame. Frames whose fit looks wrong are flagged.</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Against the sample corpus&apos;s ground truth: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>main</name>

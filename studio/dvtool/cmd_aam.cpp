@@ -274,6 +274,10 @@ int runTrack(Invocation &inv)
         const dv::aam::TrackSummary s = dv::aam::trackProject(*project, *m, which, o, inv.progress());
         inv.endProgress();
         inv.out() << Tr::tr("Tracked with model %1: %2").arg(m->id).arg(dv::toQString(s.briefReport())) << Qt::endl;
+        // The synthetic sample corpus knows where the points really are: say how close.
+        if (const auto a = dv::aam::trackAccuracy(*project, which))
+            inv.out() << Tr::tr("Against the sample corpus's ground truth: %1").arg(dv::toQString(a->briefReport()))
+                      << Qt::endl;
     } catch (const dv::Error &e) {
         return inv.fail(dv::toQString(e.what()));
     } catch (const dv::Cancelled &) {

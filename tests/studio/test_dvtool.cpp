@@ -8,6 +8,7 @@
 #include <QImage>
 #include <QJsonArray>
 #include <QJsonDocument>
+#include <QRegularExpression>
 #include <QJsonObject>
 #include <QProcess>
 #include <QTemporaryDir>
@@ -235,6 +236,12 @@ void test_Dvtool::sampleAnnotateBuildTrackCycle()
     QVERIFY(r.out.contains(QStringLiteral("from 20 annotated frames")));
     r = dvtool({QStringLiteral("track"), project});
     QVERIFY2(r.code == 0, qPrintable(r.err));
+    // The sample corpus has ground truth, so track says how close it came.
+    const QRegularExpression accuracy(QStringLiteral("ground truth: median ([0-9.]+)%, 95th percentile ([0-9.]+)%"));
+    const QRegularExpressionMatch m = accuracy.match(r.out);
+    QVERIFY2(m.hasMatch(), qPrintable(r.out));
+    QVERIFY2(m.captured(1).toDouble() < 2.0, qPrintable(r.out));
+    QVERIFY2(m.captured(2).toDouble() < 5.0, qPrintable(r.out));
     r = dvtool({QStringLiteral("info"), QStringLiteral("--json"), project});
     const QJsonObject info = QJsonDocument::fromJson(r.out.toUtf8()).object();
     int tracked = 0, frames = 0, annotated = 0;

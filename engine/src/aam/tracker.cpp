@@ -16,7 +16,8 @@ namespace dv::aam {
 
 bool TrackOptions::isValid(std::string *error) const
 {
-    if (!(residualFactor > 0) || !(shapeSigma > 0) || !(maxJump > 0) || fit.iterations < 1 || threads < 0) {
+    if (!(residualFactor > 0) || !(shapeSigma > 0) || !(maxJump > 0) || !(outlierMads >= 0) || fit.iterations < 1 ||
+        threads < 0) {
         if (error)
             *error = "the tracking options must be positive";
         return false;
@@ -67,8 +68,11 @@ public:
 
     bool failed(const FitResult &r, const Shape2d *previous) const
     {
-        if (r.residual > mModel.data().residualThreshold * mOptions.residualFactor)
-            return true;
+        return r.residual > mModel.data().residualThreshold * mOptions.residualFactor || implausible(r, previous);
+    }
+
+    bool implausible(const FitResult &r, const Shape2d *previous) const
+    {
         const auto &var = mModel.shapeVariances();
         for (std::size_t i = 0; i < r.params.shape.size() && i < var.size(); ++i)
             if (std::abs(r.params.shape[i]) > mOptions.shapeSigma * std::sqrt(var[i]))
@@ -91,7 +95,8 @@ public:
             return out;
         }
         FitResult best = fit(mModel, pyramid, previous, mOptions.fit);
-        bool bad = failed(best, &previous);
+        const Shape2d *from = &previous; // what the jump is measured from
+        bool bad = failed(best, from);
         bool reinitialised = false;
         if (bad) {
             // Re-initialise from the nearest annotation, or the starting shape.
@@ -108,14 +113,16 @@ public:
                 reinitialised = true;
                 if (again.residual < best.residual) {
                     best = again;
-                    bad = failed(best, nullptr);
+                    from = nullptr;
+                    bad = failed(best, from);
                 }
             }
         }
         out.shape = best.shape;
         out.c = best.params.combined;
         out.residual = best.residual;
-        out.flagged = bad;
+        out.flagged = bad; // provisional: flagRun() decides on the residual
+        out.implausible = implausible(best, from);
         out.reinitialised = reinitialised;
         out.iterations = best.iterations;
         return out;
@@ -157,6 +164,35 @@ private:
     const TrackOptions &mOptions;
 };
 
+// The final flags of a run (see tracker.h).
+void flagRun(std::vector<std::vector<TrackedFrame>> &all, double modelThreshold, double outlierMads)
+{
+    std::vector<double> residuals;
+    for (const auto &frames : all)
+        for (const TrackedFrame &f : frames)
+            if (!f.annotated)
+                residuals.push_back(f.residual);
+    if (residuals.empty())
+        return;
+    auto median = [](std::vector<double> v) {
+        const auto mid = v.begin() + std::ptrdiff_t(v.size() / 2);
+        std::nth_element(v.begin(), mid, v.end());
+        return *mid;
+    };
+    const double m = median(residuals);
+    double bound = modelThreshold;
+    if (outlierMads > 0 && m <= modelThreshold) {
+        std::vector<double> deviations;
+        for (double r : residuals)
+            deviations.push_back(std::abs(r - m));
+        bound = std::max(bound, m + outlierMads * 1.4826 * median(deviations));
+    }
+    for (auto &frames : all)
+        for (TrackedFrame &f : frames)
+            if (!f.annotated)
+                f.flagged = f.implausible || f.residual > bound;
+}
+
 void summarise(const std::vector<std::vector<TrackedFrame>> &all, double seconds, TrackSummary *summary)
 {
     if (!summary)
@@ -184,9 +220,10 @@ std::vector<TrackedFrame> trackVideo(const AamModel &model, const TrackInput &in
     if (!options.isValid(&why))
         throw Error(why);
     const auto t0 = std::chrono::steady_clock::now();
-    std::vector<TrackedFrame> frames = Tracker(model, input, options).run(progress);
-    summarise({frames}, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), summary);
-    return frames;
+    std::vector<std::vector<TrackedFrame>> all{Tracker(model, input, options).run(progress)};
+    flagRun(all, model.data().residualThreshold * options.residualFactor, options.outlierMads);
+    summarise(all, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), summary);
+    return std::move(all.front());
 }
 
 std::vector<std::vector<TrackedFrame>> trackVideos(const AamModel &model, const std::vector<TrackInput> &inputs,
@@ -241,6 +278,7 @@ std::vector<std::vector<TrackedFrame>> trackVideos(const AamModel &model, const 
     if (cancelled)
         throw Cancelled{};
     reportProgress(progress, 1.0, "done");
+    flagRun(results, model.data().residualThreshold * options.residualFactor, options.outlierMads);
     summarise(results, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), summary);
     return results;
 }

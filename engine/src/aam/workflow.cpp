@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <set>
 
@@ -238,6 +239,66 @@ TrackSummary trackProject(Project &project, const ProjectModel &model, const std
         project.setTrack(ids[i], model.id, frames);
     }
     return summary;
+}
+
+std::string TrackAccuracy::briefReport() const
+{
+    char buf[320];
+    std::snprintf(buf, sizeof buf,
+                  "median %.2f%%, 95th percentile %.2f%% of the mouth width over %d frames of %d utterances; "
+                  "%d frames off by more than %.0f%%, %d of them flagged; %d flagged in all",
+                  100 * medianError, 100 * p95Error, frames, utterances, failedFrames, 100 * failure, failedAndFlagged,
+                  flaggedFrames);
+    return buf;
+}
+
+std::optional<TrackAccuracy> trackAccuracy(const Project &project, const std::vector<std::int64_t> &which, double failure)
+{
+    const auto model = project.newestModel("aam");
+    if (!model)
+        return std::nullopt;
+    TrackAccuracy a;
+    a.failure = failure;
+    std::vector<double> errors;
+    for (const UtteranceSummary &s : project.utterances()) {
+        if (!which.empty() && std::find(which.begin(), which.end(), s.id) == which.end())
+            continue;
+        const auto truthFile = s.videoPath.empty() ? std::nullopt : groundTruthFor(s.videoPath);
+        if (!truthFile)
+            continue;
+        const auto track = project.track(s.id, model->id);
+        if (track.empty())
+            continue;
+        const auto truth = sample::readLandmarksCsv(*truthFile);
+        ++a.utterances;
+        for (const StoredTrackFrame &f : track) {
+            if (f.frame < 0 || std::size_t(f.frame) >= truth.size() || f.points.size() != truth[0].size())
+                continue;
+            const auto &gt = truth[std::size_t(f.frame)];
+            const LandmarkScheme &scheme = LandmarkScheme::lipsAndJaw34();
+            const auto &l = gt[std::size_t(scheme.leftCorner())], &r = gt[std::size_t(scheme.rightCorner())];
+            const double width = std::max(1e-9, std::hypot(r.x - l.x, r.y - l.y));
+            double worst = 0;
+            for (std::size_t i = 0; i < gt.size(); ++i) {
+                const double e = std::hypot(f.points[i].x - gt[i].x, f.points[i].y - gt[i].y) / width;
+                errors.push_back(e);
+                worst = std::max(worst, e);
+            }
+            ++a.frames;
+            a.flaggedFrames += f.flagged;
+            if (worst > failure) {
+                ++a.failedFrames;
+                a.failedAndFlagged += f.flagged;
+            }
+        }
+    }
+    if (errors.empty())
+        return std::nullopt;
+    std::sort(errors.begin(), errors.end());
+    auto quantile = [&](double q) { return errors[std::size_t(q * double(errors.size() - 1))]; };
+    a.medianError = quantile(0.5);
+    a.p95Error = quantile(0.95);
+    return a;
 }
 
 } // namespace dv::aam

@@ -2,8 +2,15 @@
 // Tracking: fitting the AAM to every frame of an utterance, each frame from the previous
 // frame's result, starting at the annotated frame nearest the start (annotated frames keep
 // their annotation). A frame whose residual, shape or jump from the previous frame says
-// the fit failed is flagged; the tracker then re-initialises from the nearest annotation
-// (or the starting shape) and keeps the better fit.
+// the fit may have failed is re-initialised from the nearest annotation (or the starting
+// shape), keeping the better fit.
+//
+// Flags, once the run is done: a frame is flagged when its shape left the model's range or
+// jumped, or when its residual is above the model's threshold (leave-one-out, see
+// AamModel::residualThreshold) *and* an outlier among the run's residuals (more than
+// `outlierMads` scaled median absolute deviations above their median; Leys et al. 2013
+// recommend 2.5). Where most of the run is above the model's threshold, the run as a whole
+// fits badly and every frame above it is flagged.
 
 #include "dv/aam/aammodel.h"
 #include "dv/aam/fitter.h"
@@ -24,6 +31,7 @@ struct TrackOptions
     double shapeSigma = 3.5;     // flag when a shape parameter leaves this many standard deviations
     double maxJump = 0.25;       // flag when the points move on average more than this fraction
                                  // of the mouth width from one frame to the next
+    double outlierMads = 2.5;    // see above; 0 flags every residual above the model's threshold
     int threads = 0;             // for trackVideos: 0 = one per core
 
     bool isValid(std::string *error) const;
@@ -37,6 +45,7 @@ struct TrackedFrame
     bool flagged = false;
     bool reinitialised = false;
     bool annotated = false; // the frame's annotation, not a fit
+    bool implausible = false; // the shape left the model's range or jumped from the previous frame
     int iterations = 0;
 };
 

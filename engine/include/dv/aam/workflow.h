@@ -59,4 +59,26 @@ std::optional<ProjectModel> loadNewestModel(const Project &project);
 TrackSummary trackProject(Project &project, const ProjectModel &model, const std::vector<std::int64_t> &utterances,
                           const TrackOptions &options = {}, const ProgressCallback &progress = {});
 
+// How well the newest tracks match the sample corpus's ground truth, over the given
+// utterances (empty: all) that have it. Point errors are in fractions of the true mouth
+// width (corner to corner); a frame whose worst point is off by more than `failure` of
+// the mouth width counts as a failed fit.
+struct TrackAccuracy
+{
+    int utterances = 0;
+    int frames = 0;
+    double medianError = 0;
+    double p95Error = 0;
+    int failedFrames = 0;
+    int failedAndFlagged = 0;
+    int flaggedFrames = 0;
+    double failure = 0.05;
+
+    // "median 0.31%, 95th percentile 1.45% of the mouth width over 480 frames; ..."
+    std::string briefReport() const;
+};
+// nullopt when no tracked utterance has ground truth (a real corpus).
+std::optional<TrackAccuracy> trackAccuracy(const Project &project, const std::vector<std::int64_t> &utterances = {},
+                                           double failure = 0.05);
+
 } // namespace dv::aam
