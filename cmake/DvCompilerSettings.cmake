@@ -27,7 +27,10 @@ add_library(dv::warnings ALIAS dv_warnings)
 target_compile_options(dv_warnings INTERFACE
   $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic -Wshadow=local -Wnon-virtual-dtor
     -Wcast-align -Wunused -Woverloaded-virtual -Wimplicit-fallthrough
-    -Wmissing-declarations -Wformat=2>)
+    -Wmissing-declarations -Wformat=2>
+  # GCC 12 at -O3 warns inside libstdc++'s own std::string and std::vector code
+  # (GCC bugs 105329 and 105651): false positives, so off for that compiler only.
+  $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_GREATER_EQUAL:$<CXX_COMPILER_VERSION>,12>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict -Wno-stringop-overread>)
 
 # dv::sanitizers: the sanitizers named in DV_SANITIZE, for the asan preset.
 add_library(dv_sanitizers INTERFACE)
