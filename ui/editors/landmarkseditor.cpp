@@ -6,6 +6,7 @@
 #include "dv/aam/fitter.h"
 #include "dv/aam/landmarkscheme.h"
 #include "dv/aam/procrustes.h"
+#include "dv/aam/tracker.h"
 #include "dv/plugin/qtconvert.h"
 #include "media/playback.h"
 #include "widgets/landmarkview.h"
@@ -353,7 +354,16 @@ void LandmarksEditor::refreshLists()
         item->setData(FrameRole, QVariant::fromValue(qint64(frame)));
     }
     const aam::ProjectModel *m = mDocument->model();
-    mPlot->setResiduals(residuals, flagged, annotated, m ? m->model.residualThreshold() : 0.0);
+    // The line is where this utterance's frames get flagged (see tracker.h).
+    std::vector<double> fitted;
+    for (std::size_t k = 0; k < residuals.size(); ++k)
+        if (!annotated[k])
+            fitted.push_back(residuals[k]);
+    const aam::TrackOptions defaults;
+    mPlot->setResiduals(residuals, flagged, annotated,
+                        m ? aam::residualFlagBound(std::move(fitted), m->model.residualThreshold() * defaults.residualFactor,
+                                                   defaults.outlierMads)
+                          : 0.0);
 }
 
 void LandmarksEditor::stepAnnotated(int direction)

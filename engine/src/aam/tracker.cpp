@@ -164,33 +164,19 @@ private:
     const TrackOptions &mOptions;
 };
 
-// The final flags of a run (see tracker.h).
+// The final flags of each utterance (see tracker.h).
 void flagRun(std::vector<std::vector<TrackedFrame>> &all, double modelThreshold, double outlierMads)
 {
-    std::vector<double> residuals;
-    for (const auto &frames : all)
+    for (auto &frames : all) {
+        std::vector<double> residuals;
         for (const TrackedFrame &f : frames)
             if (!f.annotated)
                 residuals.push_back(f.residual);
-    if (residuals.empty())
-        return;
-    auto median = [](std::vector<double> v) {
-        const auto mid = v.begin() + std::ptrdiff_t(v.size() / 2);
-        std::nth_element(v.begin(), mid, v.end());
-        return *mid;
-    };
-    const double m = median(residuals);
-    double bound = modelThreshold;
-    if (outlierMads > 0 && m <= modelThreshold) {
-        std::vector<double> deviations;
-        for (double r : residuals)
-            deviations.push_back(std::abs(r - m));
-        bound = std::max(bound, m + outlierMads * 1.4826 * median(deviations));
-    }
-    for (auto &frames : all)
+        const double bound = residualFlagBound(std::move(residuals), modelThreshold, outlierMads);
         for (TrackedFrame &f : frames)
             if (!f.annotated)
                 f.flagged = f.implausible || f.residual > bound;
+    }
 }
 
 void summarise(const std::vector<std::vector<TrackedFrame>> &all, double seconds, TrackSummary *summary)
@@ -212,6 +198,23 @@ void summarise(const std::vector<std::vector<TrackedFrame>> &all, double seconds
 }
 
 } // namespace
+
+double residualFlagBound(std::vector<double> residuals, double modelThreshold, double outlierMads)
+{
+    if (residuals.empty() || !(outlierMads > 0))
+        return modelThreshold;
+    auto median = [](std::vector<double> &v) {
+        const auto mid = v.begin() + std::ptrdiff_t(v.size() / 2);
+        std::nth_element(v.begin(), mid, v.end());
+        return *mid;
+    };
+    const double m = median(residuals);
+    if (m > modelThreshold)
+        return modelThreshold;
+    for (double &r : residuals)
+        r = std::abs(r - m);
+    return std::max(modelThreshold, m + outlierMads * 1.4826 * median(residuals));
+}
 
 std::vector<TrackedFrame> trackVideo(const AamModel &model, const TrackInput &input, const TrackOptions &options,
                                      const ProgressCallback &progress, TrackSummary *summary)

@@ -5,12 +5,11 @@
 // the fit may have failed is re-initialised from the nearest annotation (or the starting
 // shape), keeping the better fit.
 //
-// Flags, once the run is done: a frame is flagged when its shape left the model's range or
-// jumped, or when its residual is above the model's threshold (leave-one-out, see
-// AamModel::residualThreshold) *and* an outlier among the run's residuals (more than
-// `outlierMads` scaled median absolute deviations above their median; Leys et al. 2013
-// recommend 2.5). Where most of the run is above the model's threshold, the run as a whole
-// fits badly and every frame above it is flagged.
+// Flags, once an utterance is tracked: a frame is flagged when its shape left the model's
+// range or jumped, or when its residual is above residualFlagBound(): the model's threshold
+// (leave-one-out, see AamModel::residualThreshold) and, where the utterance as a whole fits
+// well, also an outlier among the utterance's residuals. Per utterance, so tracking one
+// utterance or the whole corpus flags the same frames.
 
 #include "dv/aam/aammodel.h"
 #include "dv/aam/fitter.h"
@@ -66,6 +65,13 @@ struct TrackInput
     std::map<std::int64_t, Shape2d> annotations; // frame -> landmarks (image pixels)
     Shape2d fallbackStart; // where to start when the utterance has no annotation
 };
+
+// The residual above which a tracked frame of an utterance is flagged: `modelThreshold`,
+// raised to median + `outlierMads` scaled median absolute deviations of the utterance's
+// residuals (of its fitted, not annotated, frames) when the median itself is within the
+// threshold (Leys et al. 2013 recommend 2.5 for outliers). When the median is above it,
+// the utterance fits badly as a whole and the model's threshold alone applies.
+double residualFlagBound(std::vector<double> residuals, double modelThreshold, double outlierMads);
 
 // Tracks one video. Throws dv::Error when the video cannot be read, Cancelled on request.
 std::vector<TrackedFrame> trackVideo(const AamModel &model, const TrackInput &input, const TrackOptions &options,
