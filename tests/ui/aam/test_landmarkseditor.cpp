@@ -39,6 +39,7 @@ private slots:
     void rubberBandMovesPointsTogether();
     void buildModelAndTheExplorerFollowsTheSliders();
     void trackingChangesTheStatusColumn();
+    void oneClickInTheFramesListGoesToTheFrame();
 
 private:
     LandmarkAnnotation stored(std::int64_t frame);
@@ -250,6 +251,23 @@ void test_LandmarksEditor::trackingChangesTheStatusColumn()
     dvtest::screenshot(mWindow.get(), QStringLiteral("tracking"));
     mWindow->showEditor(QStringLiteral("corpus"));
     dvtest::screenshot(mWindow.get(), QStringLiteral("corpus-tracked"));
+}
+
+void test_LandmarksEditor::oneClickInTheFramesListGoesToTheFrame()
+{
+    // Annotated, flagged and suggested frames share the list; one click reaches any of them.
+    QListWidget *list = mEditor->frameList();
+    QListWidgetItem *other = nullptr;
+    for (int i = 0; i < list->count() && !other; ++i)
+        if (!list->item(i)->text().startsWith(QStringLiteral("frame %1 ").arg(mFrame)))
+            other = list->item(i);
+    QVERIFY2(other, "the list holds a second frame");
+    const std::int64_t target = other->text().section(QLatin1Char(' '), 1, 1).toLongLong();
+    QVERIFY(target != mFrame);
+    list->scrollToItem(other);
+    QTest::mouseClick(list->viewport(), Qt::LeftButton, {}, list->visualItemRect(other).center());
+    QCOMPARE(mEditor->currentFrame(), target);
+    QCOMPARE(mView->shape().size(), std::size_t(34));
 }
 
 QTEST_MAIN(test_LandmarksEditor)
