@@ -93,13 +93,37 @@ void BM_Warp(benchmark::State &state)
     const auto &d = s.model;
     std::vector<float> out(std::size_t(d.referencePixels()));
     const PiecewiseAffineWarp warp(d.referenceShape(), d.mesh().triangles, d.referenceWidth(), d.referenceHeight());
+    // The full-resolution frame and its true shape, as the fitter's finest level sees them.
     for (auto _ : state) {
-        warp.warp(s.pyramids[1][1], s.truth[1], out.data());
+        warp.warp(s.pyramids[1][0], s.truth[1], out.data());
         benchmark::DoNotOptimize(out.data());
     }
     state.counters["pixels/s"] = benchmark::Counter(double(state.iterations()) * double(out.size()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_Warp)->Unit(benchmark::kMicrosecond);
+
+// Baseline for BM_Warp: the same warp through GreyImage::sample, clamping every point to
+// the image (what warp() falls back to when the shape reaches the image border).
+void BM_WarpClampedBaseline(benchmark::State &state)
+{
+    const Setup &s = setup();
+    const auto &d = s.model;
+    const PiecewiseAffineWarp warp(d.referenceShape(), d.mesh().triangles, d.referenceWidth(), d.referenceHeight());
+    std::vector<float> out(warp.pixels().size());
+    const GreyImage &image = s.pyramids[1][0];
+    const Shape2d &shape = s.truth[1];
+    for (auto _ : state) {
+        for (std::size_t k = 0; k < warp.pixels().size(); ++k) {
+            const auto &p = warp.pixels()[k];
+            const Triangle &t = warp.triangles()[std::size_t(p.triangle)];
+            const Point2d &a = shape[std::size_t(t[0])], &b = shape[std::size_t(t[1])], &c = shape[std::size_t(t[2])];
+            out[k] = image.sample(p.alpha * a.x + p.beta * b.x + p.gamma * c.x, p.alpha * a.y + p.beta * b.y + p.gamma * c.y);
+        }
+        benchmark::DoNotOptimize(out.data());
+    }
+    state.counters["pixels/s"] = benchmark::Counter(double(state.iterations()) * double(out.size()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_WarpClampedBaseline)->Unit(benchmark::kMicrosecond);
 
 void BM_Track(benchmark::State &state)
 {

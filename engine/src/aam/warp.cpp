@@ -65,15 +65,53 @@ PiecewiseAffineWarp::PiecewiseAffineWarp(const Shape2d &reference, const std::ve
 
 void PiecewiseAffineWarp::warp(const GreyImage &image, const Shape2d &shape, float *out) const
 {
-    // The affine map of each triangle, from barycentric weights to image points.
     const std::size_t n = mPixels.size();
+    // Each triangle's vertices in image coordinates, in float: a pixel's point is their
+    // weighted sum (the triangle's affine map in barycentric form).
+    struct Corners
+    {
+        float ax, ay, bx, by, cx, cy;
+    };
+    std::vector<Corners> corners(mTriangles.size());
+    double minX = 1e300, minY = 1e300, maxX = -1e300, maxY = -1e300;
+    for (std::size_t t = 0; t < mTriangles.size(); ++t) {
+        const Triangle &tri = mTriangles[t];
+        const Point2d &a = shape[std::size_t(tri[0])], &b = shape[std::size_t(tri[1])], &c = shape[std::size_t(tri[2])];
+        corners[t] = {float(a.x), float(a.y), float(b.x), float(b.y), float(c.x), float(c.y)};
+        for (const Point2d *p : {&a, &b, &c}) {
+            minX = std::min(minX, p->x);
+            minY = std::min(minY, p->y);
+            maxX = std::max(maxX, p->x);
+            maxY = std::max(maxY, p->y);
+        }
+    }
+    // Every point lies in its triangle, so inside the vertices' bounding box: when that box
+    // is well inside the image, no point needs clamping to the border.
+    const bool inside = image.width >= 2 && image.height >= 2 && minX >= 0 && minY >= 0 &&
+                        maxX < double(image.width - 1) - 1e-3 && maxY < double(image.height - 1) - 1e-3;
+    if (!inside) {
+        for (std::size_t k = 0; k < n; ++k) {
+            const Pixel &p = mPixels[k];
+            const Corners &c = corners[std::size_t(p.triangle)];
+            out[k] = image.sample(p.alpha * c.ax + p.beta * c.bx + p.gamma * c.cx,
+                                  p.alpha * c.ay + p.beta * c.by + p.gamma * c.cy);
+        }
+        return;
+    }
+    const float *pixels = image.pixels.data();
+    const std::size_t stride = std::size_t(image.width);
     for (std::size_t k = 0; k < n; ++k) {
         const Pixel &p = mPixels[k];
-        const Triangle &t = mTriangles[std::size_t(p.triangle)];
-        const Point2d &a = shape[std::size_t(t[0])], &b = shape[std::size_t(t[1])], &c = shape[std::size_t(t[2])];
-        const double x = p.alpha * a.x + p.beta * b.x + p.gamma * c.x;
-        const double y = p.alpha * a.y + p.beta * b.y + p.gamma * c.y;
-        out[k] = image.sample(x, y);
+        const Corners &c = corners[std::size_t(p.triangle)];
+        const float x = p.alpha * c.ax + p.beta * c.bx + p.gamma * c.cx;
+        const float y = p.alpha * c.ay + p.beta * c.by + p.gamma * c.cy;
+        const int x0 = int(x), y0 = int(y);
+        const float fx = x - float(x0), fy = y - float(y0);
+        const float *r0 = pixels + std::size_t(y0) * stride + std::size_t(x0);
+        const float *r1 = r0 + stride;
+        const float top = r0[0] + fx * (r0[1] - r0[0]);
+        const float bottom = r1[0] + fx * (r1[1] - r1[0]);
+        out[k] = top + fy * (bottom - top);
     }
 }
 
