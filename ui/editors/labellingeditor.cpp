@@ -94,6 +94,18 @@ LabellingEditor::LabellingEditor(const LabelIO *labelIO, QObject *parent)
                                                 : QStringLiteral("media-playback-start")));
         if (playing && !mPlayback->audioStatus().isEmpty())
             emit statusMessage(mPlayback->audioStatus());
+        if (playing || !mDocument)
+            return;
+        // Stopped: the picture and the cursor's time readout agree again. Playing on to the
+        // end of the utterance leaves the cursor there (as pausing does); a played
+        // selection returns the picture to the cursor (as Praat returns its cursor).
+        LabelSelection sel = mDocument->selection();
+        if (mPlayback->position() >= mPlayback->duration() - 1e-9) {
+            sel.cursor = mPlayback->position();
+            mDocument->setSelection(sel);
+        } else if (std::abs(mPlayback->position() - sel.cursor) > 1e-9) {
+            mPlayback->seek(sel.cursor);
+        }
     });
     connect(mPlayback, &Playback::mediaError, this, &Editor::statusMessage);
     keepWidgets({mToolBar, mSplitter});

@@ -227,12 +227,24 @@ void test_LabellingEditor::tabPlaysTheSelectionAndTheVideoFollows()
 
     playback->advance(0.08); // two frames later
     QCOMPARE(video->frameIndex(), TimeBase(25, 1).secondsToFrame(with.start + 0.08));
+    const std::int64_t midWord = video->frameIndex();
     playback->advance(1.0); // past the end of the selection
     QVERIFY(!playback->isPlaying());
-    QCOMPARE(playback->position(), with.end);
     QVERIFY(frames.count() >= 3);
-    // The picture changed between the start and the end of the word.
     QVERIFY(!video->image().isNull());
+    // Stopped at the selection's end, the picture returns to the cursor, whose time the
+    // timeline shows.
+    const double cursor = mWindow->document()->selection().cursor;
+    QCOMPARE(playback->position(), cursor);
+    QCOMPARE(video->frameIndex(), TimeBase(25, 1).secondsToFrame(cursor));
+    QVERIFY(video->frameIndex() != midWord);
+
+    // Played on to the end of the utterance, the cursor stays at the end with the picture.
+    playback->play(playback->duration() - 0.1);
+    playback->advance(1.0);
+    QVERIFY(!playback->isPlaying());
+    QCOMPARE(mWindow->document()->selection().cursor, playback->duration());
+    QCOMPARE(video->frameIndex(), TimeBase(25, 1).secondsToFrame(playback->duration()) - 1); // the last frame
 }
 
 void test_LabellingEditor::ctrlWheelZoomsAroundTheMouse()
