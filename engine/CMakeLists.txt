@@ -37,6 +37,7 @@ add_library(dv_engine STATIC
   src/aam/warp.cpp
   src/aam/workflow.cpp
   src/core/error.cpp
+  src/core/parallel.cpp
   src/core/phoneset.cpp
   src/core/tier.cpp
   src/core/timebase.cpp

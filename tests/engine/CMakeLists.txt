@@ -1,4 +1,4 @@
-dv_add_engine_test(test_core SOURCES core/test_timebase.cpp core/test_phoneset.cpp core/test_tier.cpp)
+dv_add_engine_test(test_core SOURCES core/test_timebase.cpp core/test_phoneset.cpp core/test_tier.cpp core/test_parallel.cpp)
 dv_add_engine_test(test_textgrid SOURCES io/test_textgrid.cpp)
 dv_add_engine_test(test_segmentlabels SOURCES io/test_segmentlabels.cpp)
 dv_add_engine_test(test_project SOURCES store/test_project.cpp)

@@ -1,6 +1,7 @@
 #include "dv/aam/tracker.h"
 
 #include "dv/core/error.h"
+#include "dv/core/parallel.h"
 #include "dv/media/video.h"
 #include "modeldata.h"
 
@@ -9,8 +10,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <mutex>
-#include <thread>
 
 namespace dv::aam {
 
@@ -238,48 +237,14 @@ std::vector<std::vector<TrackedFrame>> trackVideos(const AamModel &model, const 
         throw Error(why);
     const auto t0 = std::chrono::steady_clock::now();
     std::vector<std::vector<TrackedFrame>> results(inputs.size());
-    std::atomic<std::size_t> next{0};
-    std::atomic<std::size_t> finished{0};
-    std::atomic<bool> stop{false};
-    std::mutex errorMutex;
-    std::string firstError;
-    const int threads = std::min<int>(options.threads > 0 ? options.threads
-                                                          : int(std::max(1u, std::thread::hardware_concurrency())),
-                                      int(std::max<std::size_t>(1, inputs.size())));
-    std::vector<std::thread> workers;
-    for (int t = 0; t < threads; ++t) {
-        workers.emplace_back([&] {
-            for (;;) {
-                const std::size_t i = next++;
-                if (i >= inputs.size() || stop)
-                    return;
-                try {
-                    results[i] = Tracker(model, inputs[i], options).run([&](double, std::string_view) { return !stop.load(); });
-                } catch (const Cancelled &) {
-                    return;
-                } catch (const std::exception &e) {
-                    std::lock_guard lock(errorMutex);
-                    if (firstError.empty())
-                        firstError = e.what();
-                    stop = true;
-                    return;
-                }
-                ++finished;
-            }
+    parallelFor(
+        inputs.size(), options.threads,
+        [&](std::size_t i, const std::atomic<bool> &stop) {
+            results[i] = Tracker(model, inputs[i], options).run([&](double, std::string_view) { return !stop.load(); });
+        },
+        [&](std::size_t done) {
+            return !progress || progress(double(done) / double(inputs.size()), "tracking");
         });
-    }
-    bool cancelled = false;
-    while (finished < inputs.size() && !stop) {
-        if (progress && !progress(double(finished) / double(std::max<std::size_t>(1, inputs.size())), "tracking"))
-            cancelled = stop = true;
-        std::this_thread::sleep_for(std::chrono::milliseconds(30));
-    }
-    for (std::thread &w : workers)
-        w.join();
-    if (!firstError.empty())
-        throw Error(firstError);
-    if (cancelled)
-        throw Cancelled{};
     reportProgress(progress, 1.0, "done");
     flagRun(results, model.data().residualThreshold * options.residualFactor, options.outlierMads);
     summarise(results, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), summary);

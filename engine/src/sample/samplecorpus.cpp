@@ -1,6 +1,7 @@
 #include "dv/sample/samplecorpus.h"
 
 #include "dv/core/error.h"
+#include "dv/core/parallel.h"
 #include "dv/core/phoneset.h"
 #include "dv/io/textgrid.h"
 #include "dv/sample/renderer.h"
@@ -13,11 +14,8 @@
 
 #include <algorithm>
 #include <atomic>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <mutex>
-#include <thread>
 
 namespace dv::sample {
 
@@ -349,50 +347,17 @@ SampleCorpusSummary generateSampleCorpus(const SampleCorpusOptions &options, con
     for (const UtterancePlan &p : plans)
         totalFrames += TimeBase::ntsc().secondsToFrame(std::max(0.0, p.speech.duration() - 1e-9)) + 1;
 
-    const int threads = options.threads > 0 ? options.threads : int(std::max(1u, std::thread::hardware_concurrency()));
-    std::atomic<std::size_t> next{0};
     std::atomic<std::int64_t> framesDone{0};
-    std::atomic<bool> stop{false};
-    std::mutex errorMutex;
-    std::string firstError;
-    std::vector<std::thread> workers;
-    for (int t = 0; t < std::min<int>(threads, int(plans.size())); ++t) {
-        workers.emplace_back([&] {
-            for (;;) {
-                const std::size_t i = next++;
-                if (i >= plans.size() || stop)
-                    return;
-                try {
-                    writeUtterance(plans[i], options, layout, renderer.get(), framesDone, stop);
-                } catch (const std::exception &e) {
-                    std::lock_guard lock(errorMutex);
-                    if (firstError.empty())
-                        firstError = e.what();
-                    stop = true;
-                    return;
-                }
-            }
+    parallelFor(
+        plans.size(), options.threads,
+        [&](std::size_t i, const std::atomic<bool> &stop) {
+            writeUtterance(plans[i], options, layout, renderer.get(), framesDone, stop);
+        },
+        [&](std::size_t) {
+            const double f =
+                speechShare + (1 - speechShare) * double(framesDone) / double(std::max<std::int64_t>(1, totalFrames));
+            return !progress || progress(std::min(f, 0.999), "rendering");
         });
-    }
-    bool cancelled = false;
-    for (;;) {
-        bool finished = next.load() >= plans.size() + std::size_t(workers.size()) || stop;
-        if (!finished) {
-            const double f = speechShare + (1 - speechShare) * double(framesDone) / double(std::max<std::int64_t>(1, totalFrames));
-            if (progress && !progress(std::min(f, 0.999), "rendering"))
-                cancelled = stop = true;
-            std::this_thread::sleep_for(std::chrono::milliseconds(40));
-        }
-        // All workers have taken their last index once next passed the end for each.
-        if (finished || framesDone >= totalFrames)
-            break;
-    }
-    for (std::thread &w : workers)
-        w.join();
-    if (!firstError.empty())
-        throw Error(firstError);
-    if (cancelled)
-        throw Cancelled{};
 
     for (const UtterancePlan &p : plans) {
         summary.names.push_back(p.name);
