@@ -1580,10 +1580,6 @@ residuum</translation>
         <translation>Arbeitsthreads (Standard: einer pro Kern)</translation>
     </message>
     <message>
-        <source>note: %1</source>
-        <translation>Hinweis: %1</translation>
-    </message>
-    <message>
         <source>the sample corpus was made in %1 but not all of it was imported</source>
         <translation>das Beispielkorpus wurde in %1 erzeugt, aber nicht vollständig importiert</translation>
     </message>
@@ -1875,6 +1871,10 @@ residuum</translation>
     <message>
         <source>Against the sample corpus&apos;s ground truth: %1</source>
         <translation>Verglichen mit den Referenzdaten des Beispielkorpus: %1</translation>
+    </message>
+    <message>
+        <source>note: %1</source>
+        <translation>Hinweis: %1</translation>
     </message>
 </context>
 <context>

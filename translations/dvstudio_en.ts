@@ -1579,10 +1579,6 @@ residual</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>note: %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>the sample corpus was made in %1 but not all of it was imported</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1873,6 +1869,10 @@ residual</source>
     </message>
     <message>
         <source>Against the sample corpus&apos;s ground truth: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>note: %1</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -20,6 +20,20 @@ namespace dvtool {
 
 namespace {
 
+// Generates the corpus with progress, and passes on the notes of the generator (such as why
+// Festival was not used).
+// (The return type is an alias: lupdate would read "dv::sample::X f(" as a member of
+// dv::sample and file the string under the wrong context.)
+using SampleSummary = dv::sample::SampleCorpusSummary;
+SampleSummary generateReporting(Invocation &inv, const dv::sample::SampleCorpusOptions &o)
+{
+    const dv::sample::SampleCorpusSummary s = dv::sample::generateSampleCorpus(o, inv.progress());
+    inv.endProgress();
+    for (const std::string &n : s.notes)
+        inv.err() << Tr::tr("note: %1").arg(dv::toQString(n)) << Qt::endl;
+    return s;
+}
+
 // Reads --sentences, --seed, --size, --landmarks-only, --speech, --threads into options.
 bool sampleOptions(Invocation &inv, dv::sample::SampleCorpusOptions *o, int *code)
 {
@@ -102,10 +116,7 @@ int generateSampleIntoProject(Invocation &inv, dv::Project &project)
     if (!sampleOptions(inv, &o, &code))
         return code;
     try {
-        const dv::sample::SampleCorpusSummary s = dv::sample::generateSampleCorpus(o, inv.progress());
-        inv.endProgress();
-        for (const std::string &n : s.notes)
-            inv.err() << Tr::tr("note: %1").arg(dv::toQString(n)) << Qt::endl;
+        const dv::sample::SampleCorpusSummary s = generateReporting(inv, o);
         const dv::ImportPlan plan = dv::planFolderImport(o.outDir);
         dv::ImportOptions io;
         io.synthetic = true;
@@ -148,10 +159,7 @@ int runSampleCorpus(Invocation &inv)
     if (!sampleOptions(inv, &o, &code))
         return code;
     try {
-        const dv::sample::SampleCorpusSummary s = dv::sample::generateSampleCorpus(o, inv.progress());
-        inv.endProgress();
-        for (const std::string &n : s.notes)
-            inv.err() << Tr::tr("note: %1").arg(dv::toQString(n)) << Qt::endl;
+        const dv::sample::SampleCorpusSummary s = generateReporting(inv, o);
         inv.out() << Tr::tr("Made %n synthetic utterance(s), %1 s, %2 frames, in %3", nullptr, s.utterances)
                          .arg(s.seconds, 0, 'f', 1)
                          .arg(s.frames)

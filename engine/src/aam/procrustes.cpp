@@ -66,9 +66,8 @@ ProcrustesResult generalizedProcrustes(const std::vector<Shape2d> &shapes, int m
         }
         return s;
     };
-    r.mean = normalise(shapes.front());
-    const Shape2d reference = r.mean; // fixes the mean's orientation
-    for (r.iterations = 1; r.iterations <= maxIterations; ++r.iterations) {
+    // Every shape aligned onto the current mean.
+    auto alignAll = [&] {
         r.aligned.clear();
         r.transforms.clear();
         for (const Shape2d &s : shapes) {
@@ -76,6 +75,11 @@ ProcrustesResult generalizedProcrustes(const std::vector<Shape2d> &shapes, int m
             r.transforms.push_back(t);
             r.aligned.push_back(t.apply(s));
         }
+    };
+    r.mean = normalise(shapes.front());
+    const Shape2d reference = r.mean; // fixes the mean's orientation
+    for (r.iterations = 1; r.iterations <= maxIterations; ++r.iterations) {
+        alignAll();
         Shape2d next(r.mean.size());
         for (const Shape2d &s : r.aligned) {
             for (std::size_t i = 0; i < s.size(); ++i) {
@@ -97,14 +101,7 @@ ProcrustesResult generalizedProcrustes(const std::vector<Shape2d> &shapes, int m
         if (std::sqrt(change / double(next.size())) < tolerance)
             break;
     }
-    // Final alignment to the converged mean.
-    r.aligned.clear();
-    r.transforms.clear();
-    for (const Shape2d &s : shapes) {
-        const Similarity t = alignSimilarity(s, r.mean);
-        r.transforms.push_back(t);
-        r.aligned.push_back(t.apply(s));
-    }
+    alignAll(); // to the converged mean
     return r;
 }
 

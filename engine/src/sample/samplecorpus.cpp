@@ -33,13 +33,21 @@ std::string fixed(double v, int decimals)
     return buf;
 }
 
+// A JSON string literal (RFC 8259 §7): quotes, backslashes and control characters escaped.
 std::string jsonString(std::string_view s)
 {
     std::string out = "\"";
-    for (char c : s) {
-        if (c == '"' || c == '\\')
+    for (const char c : s) {
+        if (c == '"' || c == '\\') {
             out += '\\';
-        out += c;
+            out += c;
+        } else if (static_cast<unsigned char>(c) < 0x20) {
+            char buf[8];
+            std::snprintf(buf, sizeof buf, "\\u%04x", unsigned(static_cast<unsigned char>(c)));
+            out += buf;
+        } else {
+            out += c;
+        }
     }
     return out + "\"";
 }
