@@ -15,7 +15,7 @@ PACKAGES="
   libopencv-dev libeigen3-dev libceres-dev libsqlite3-dev libmetis-dev
   libavformat-dev libavcodec-dev libavutil-dev libswresample-dev
   festival festvox-kallpc16k festlex-cmu
-  libbenchmark-dev
+  libbenchmark-dev libgtest-dev
   xvfb xauth ffmpeg sqlite3
   desktop-file-utils appstream file dpkg-dev
   gstreamer1.0-plugins-base gstreamer1.0-plugins-good
