@@ -48,6 +48,7 @@ add_library(dv_engine STATIC
   src/io/textgrid.cpp
   src/media/audio.cpp
   src/media/video.cpp
+  src/media/videowriter.cpp
   src/store/importer.cpp
   src/store/project.cpp
   src/store/schema.cpp

@@ -1,7 +1,9 @@
 #pragma once
 // Helpers shared by the engine tests: test data paths and scratch folders.
 
+#include <cstdio>
 #include <filesystem>
+#include <map>
 #include <fstream>
 #include <random>
 #include <string>
@@ -49,5 +51,33 @@ public:
 private:
     std::filesystem::path mPath;
 };
+
+// Runs FFmpeg's ffprobe (installed by packaging/install-deps.sh), a reader that is not
+// ours, on the first video stream of `video` and returns its `key=value` fields:
+// r_frame_rate, avg_frame_rate, time_base, nb_read_frames, duration, width, height. An
+// empty map means ffprobe could not be run or read nothing: callers must fail on that.
+inline std::map<std::string, std::string> ffprobeVideoStream(const std::filesystem::path &video)
+{
+    const std::string cmd = "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+                            "stream=r_frame_rate,avg_frame_rate,time_base,nb_read_frames,duration,width,height "
+                            "-of default=noprint_wrappers=1 '"
+        + video.string() + "' 2>/dev/null";
+    std::map<std::string, std::string> fields;
+    FILE *pipe = ::popen(cmd.c_str(), "r");
+    if (!pipe)
+        return fields;
+    char line[512];
+    while (std::fgets(line, sizeof line, pipe)) {
+        std::string s(line);
+        while (!s.empty() && (s.back() == '\n' || s.back() == '\r'))
+            s.pop_back();
+        const auto eq = s.find('=');
+        if (eq != std::string::npos)
+            fields[s.substr(0, eq)] = s.substr(eq + 1);
+    }
+    if (::pclose(pipe) != 0)
+        fields.clear();
+    return fields;
+}
 
 } // namespace dvtest

@@ -4,13 +4,13 @@
 #include "dv/core/parallel.h"
 #include "dv/core/phoneset.h"
 #include "dv/io/textgrid.h"
+#include "dv/media/videowriter.h"
 #include "dv/sample/renderer.h"
 #include "io/textcodec.h"
 #include "random.h"
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
-#include <opencv2/videoio.hpp>
 
 #include <algorithm>
 #include <atomic>
@@ -280,24 +280,23 @@ std::int64_t writeUtterance(const UtterancePlan &plan, const SampleCorpusOptions
     }
     const std::string video = base.string() + ".mp4";
     const std::string partial = base.string() + ".partial.mp4";
-    cv::VideoWriter writer;
-    // One encoder thread: the same frames always make the same file.
-    writer.open(partial, cv::CAP_FFMPEG, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), 30000.0 / 1001.0,
-                cv::Size(layout.width, layout.height), true);
-    if (!writer.isOpened())
-        throw Error(video, 0, "cannot be written (OpenCV's FFmpeg video writer refused it)");
-    cv::Mat bgr(layout.height, layout.width, CV_8UC3);
-    for (std::size_t k = 0; k < motion.shapes.size(); ++k) {
-        if (stop)
-            return std::int64_t(k);
-        const Image img = renderer->render(motion.shapes[k], motion.pose[k], motion.lighting[k],
-                                           Random::mix(plan.seed, 0xF0000 + k));
-        const cv::Mat rgb(img.height, img.width, CV_8UC3, const_cast<std::uint8_t *>(img.pixels.data()));
-        cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
-        writer.write(bgr);
-        ++framesDone;
+    VideoWriterOptions vo;
+    vo.width = layout.width;
+    vo.height = layout.height;
+    vo.fps = TimeBase::ntsc();
+    {
+        // One encoder thread, bit-exact: the same frames always make the same file. The
+        // stream's time base is 1001/30000, so every reader sees 30000/1001 fps.
+        VideoWriter writer(partial, vo);
+        for (std::size_t k = 0; k < motion.shapes.size(); ++k) {
+            if (stop)
+                return std::int64_t(k);
+            writer.write(renderer->render(motion.shapes[k], motion.pose[k], motion.lighting[k],
+                                          Random::mix(plan.seed, 0xF0000 + k)));
+            ++framesDone;
+        }
+        writer.finish();
     }
-    writer.release();
     std::error_code ec;
     std::filesystem::rename(partial, video, ec);
     if (ec)

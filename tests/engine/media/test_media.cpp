@@ -1,6 +1,7 @@
 #include "dv/core/error.h"
 #include "dv/media/audio.h"
 #include "dv/media/video.h"
+#include "dv/media/videowriter.h"
 #include "testutil.h"
 
 #include <gtest/gtest.h>
@@ -90,6 +91,109 @@ TEST(Video, NtscMpeg4RandomAccessIsFrameAccurate)
     EXPECT_EQ(info.frameCount, 150);
     EXPECT_FALSE(info.hasAudio);
     expectFrameAccurate(path, 150);
+}
+
+namespace {
+
+// A moving gradient with a bright square, so that frames differ and edges exist.
+dv::Image testFrame(int w, int h, int k)
+{
+    dv::Image img;
+    img.width = w;
+    img.height = h;
+    img.pixels.resize(std::size_t(w) * std::size_t(h) * 3);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            std::uint8_t *p = img.row(y) + x * 3;
+            const bool square = x >= 10 + 2 * k && x < 40 + 2 * k && y >= 20 && y < 50;
+            p[0] = square ? 240 : std::uint8_t((x * 255) / w);
+            p[1] = square ? 240 : std::uint8_t((y * 255) / h);
+            p[2] = std::uint8_t(60 + k);
+        }
+    return img;
+}
+
+} // namespace
+
+TEST(VideoWriter, WritesTheExactRateOtherReadersSee)
+{
+    dvtest::TempDir dir;
+    for (const auto &[fps, expected] : {std::pair{dv::TimeBase(30000, 1001), "30000/1001"},
+                                        std::pair{dv::TimeBase(25, 1), "25/1"},
+                                        std::pair{dv::TimeBase(24000, 1001), "24000/1001"}}) {
+        const auto path = dir / ("rate-" + std::to_string(fps.num()) + "-" + std::to_string(fps.den()) + ".mp4");
+        dv::VideoWriterOptions o;
+        o.width = 96;
+        o.height = 72;
+        o.fps = fps;
+        {
+            dv::VideoWriter w(path, o);
+            for (int k = 0; k < 40; ++k)
+                w.write(testFrame(o.width, o.height, k));
+            w.finish();
+            EXPECT_EQ(w.framesWritten(), 40);
+        }
+        const auto probe = dvtest::ffprobeVideoStream(path);
+        ASSERT_FALSE(probe.empty()) << "ffprobe (installed by packaging/install-deps.sh) could not read " << path;
+        EXPECT_EQ(probe.at("r_frame_rate"), expected) << path;
+        EXPECT_EQ(probe.at("avg_frame_rate"), expected) << path;
+        EXPECT_EQ(probe.at("nb_read_frames"), "40") << path;
+        EXPECT_NEAR(std::stod(probe.at("duration")), 40.0 / fps.fps(), 1e-6) << path;
+
+        // Our own reader agrees, and the pictures survive the encoder.
+        dv::VideoReader r(path);
+        EXPECT_EQ(r.info().fps, fps);
+        ASSERT_EQ(r.info().frameCount, 40);
+        for (int k : {0, 13, 39}) {
+            const dv::Image back = r.frame(k), sent = testFrame(o.width, o.height, k);
+            double err = 0;
+            for (std::size_t i = 0; i < back.pixels.size(); ++i)
+                err += std::abs(int(back.pixels[i]) - int(sent.pixels[i]));
+            EXPECT_LT(err / double(back.pixels.size()), 4.0) << "mean absolute error per channel, frame " << k;
+        }
+    }
+}
+
+TEST(VideoWriter, SameFramesSameBytes)
+{
+    dvtest::TempDir dir;
+    dv::VideoWriterOptions o;
+    o.width = 64;
+    o.height = 48;
+    for (const char *name : {"a.mp4", "b.mp4"}) {
+        dv::VideoWriter w(dir / name, o);
+        for (int k = 0; k < 15; ++k)
+            w.write(testFrame(o.width, o.height, k));
+        w.finish();
+    }
+    std::ifstream a(dir / "a.mp4", std::ios::binary), b(dir / "b.mp4", std::ios::binary);
+    const std::string ba((std::istreambuf_iterator<char>(a)), {}), bb((std::istreambuf_iterator<char>(b)), {});
+    EXPECT_GT(ba.size(), 1000u);
+    EXPECT_EQ(ba, bb);
+}
+
+TEST(VideoWriter, RefusesBadOptionsAndFrames)
+{
+    dvtest::TempDir dir;
+    dv::VideoWriterOptions o;
+    o.width = 63; // odd: 4:2:0 chroma needs even sizes
+    o.height = 48;
+    try {
+        dv::VideoWriter w(dir / "odd.mp4", o);
+        FAIL();
+    } catch (const Error &e) {
+        EXPECT_EQ(e.file(), (dir / "odd.mp4").string());
+        EXPECT_NE(std::string(e.what()).find("even"), std::string::npos) << e.what();
+    }
+    o.width = 64;
+    EXPECT_THROW(dv::VideoWriter(dir / "no" / "such" / "folder.mp4", o), Error);
+    dv::VideoWriter w(dir / "ok.mp4", o);
+    try {
+        w.write(testFrame(32, 48, 0));
+        FAIL();
+    } catch (const Error &e) {
+        EXPECT_NE(std::string(e.what()).find("32x48"), std::string::npos) << e.what();
+    }
 }
 
 TEST(Video, MissingOrBrokenVideosAreNamed)

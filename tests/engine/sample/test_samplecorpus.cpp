@@ -320,6 +320,12 @@ TEST(SampleCorpus, SameSeedSameFrames)
             distinct.insert(fa.pixels);
         }
         EXPECT_GT(distinct.size(), std::size_t(a.info().frameCount * 9 / 10)) << "the mouth moves";
+        // A reader that is not ours sees the NTSC rate the corpus claims, and every frame.
+        const auto probe = dvtest::ffprobeVideoStream(dir / "a" / name);
+        ASSERT_FALSE(probe.empty()) << "ffprobe (installed by packaging/install-deps.sh) could not read " << name;
+        EXPECT_EQ(probe.at("r_frame_rate"), "30000/1001") << name;
+        EXPECT_EQ(probe.at("avg_frame_rate"), "30000/1001") << name;
+        EXPECT_EQ(probe.at("nb_read_frames"), std::to_string(a.info().frameCount)) << name;
     }
 }
 
