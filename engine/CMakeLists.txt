@@ -22,55 +22,84 @@ add_custom_command(
   COMMENT "Embedding the sample corpus's text data"
   VERBATIM)
 
-add_library(dv_engine STATIC
-  ${CMAKE_CURRENT_BINARY_DIR}/sampledata.cpp
-  src/aam/aammodel.cpp
-  src/aam/fitter.cpp
-  src/aam/landmarkscheme.cpp
-  src/aam/modeldata.h
-  src/aam/modepictures.cpp
-  src/aam/pca.cpp
-  src/aam/procrustes.cpp
-  src/aam/pts.cpp
-  src/aam/tracker.cpp
-  src/aam/triangulation.cpp
-  src/aam/warp.cpp
-  src/aam/workflow.cpp
-  src/core/error.cpp
-  src/core/parallel.cpp
-  src/core/phoneset.cpp
-  src/core/tier.cpp
-  src/core/timebase.cpp
-  src/io/labelfile.cpp
-  src/io/segmentlabels.cpp
-  src/io/textcodec.cpp
-  src/io/textcodec.h
-  src/io/textgrid.cpp
-  src/media/audio.cpp
-  src/media/video.cpp
-  src/media/videowriter.cpp
-  src/store/importer.cpp
-  src/store/project.cpp
-  src/store/schema.cpp
-  src/store/schema.h
-  src/store/sqlite.cpp
-  src/store/sqlite.h
-  src/sample/articulation.cpp
-  src/sample/mouthmodel.cpp
-  src/sample/phonetics.cpp
-  src/sample/random.h
-  src/sample/renderer.cpp
-  src/sample/samplecorpus.cpp
-  src/sample/sampledata.h
-)
-add_library(dv::engine ALIAS dv_engine)
+# dv_add_engine_module(<name> SOURCES ... [USES <modules>] [PRIVATE_LIBS ...])
+# One static library per engine module, dv::<name>. USES lists the engine modules whose
+# public headers (engine/include/dv/<module>/) this one may include; they are linked
+# PUBLIC, since public headers include each other. Third-party libraries are PRIVATE, so
+# OpenCV, Eigen, SQLite (and later Ceres, METIS) stay inside the module that needs them.
+# tests/check_module_includes.cmake reads the same USES lists (written to
+# engine_modules.cmake) and fails when a module includes a header it must not see.
+set(DV_ENGINE_MODULES "" CACHE INTERNAL "")
+function(dv_add_engine_module name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;USES;PRIVATE_LIBS" ${ARGN})
+  add_library(dv_${name} STATIC ${ARG_SOURCES})
+  add_library(dv::${name} ALIAS dv_${name})
+  target_include_directories(dv_${name}
+    PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/${name})
+  target_compile_features(dv_${name} PUBLIC cxx_std_20)
+  foreach(dep IN LISTS ARG_USES)
+    target_link_libraries(dv_${name} PUBLIC dv::${dep})
+  endforeach()
+  target_link_libraries(dv_${name} PRIVATE dv::warnings dv::sanitizers ${ARG_PRIVATE_LIBS})
+  target_compile_definitions(dv_${name} PRIVATE DV_VERSION="${PROJECT_VERSION}")
+  set(DV_ENGINE_MODULES ${DV_ENGINE_MODULES} ${name} CACHE INTERNAL "")
+  set(DV_ENGINE_USES_${name} "${ARG_USES}" CACHE INTERNAL "")
+endfunction()
 
-target_include_directories(dv_engine
-  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_compile_features(dv_engine PUBLIC cxx_std_20)
-target_link_libraries(dv_engine
-  PUBLIC Threads::Threads
-  PRIVATE dv::warnings dv::sanitizers SQLite::SQLite3 ${OpenCV_LIBS} Eigen3::Eigen PkgConfig::LIBAV)
-target_include_directories(dv_engine SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
-target_compile_definitions(dv_engine PRIVATE DV_VERSION="${PROJECT_VERSION}")
+dv_add_engine_module(core
+  SOURCES src/core/error.cpp src/core/parallel.cpp src/core/phoneset.cpp src/core/tier.cpp src/core/timebase.cpp
+  PRIVATE_LIBS Threads::Threads)
+target_link_libraries(dv_core PUBLIC Threads::Threads)
+
+dv_add_engine_module(io
+  SOURCES src/io/labelfile.cpp src/io/segmentlabels.cpp src/io/textcodec.cpp src/io/textgrid.cpp
+  USES core)
+
+dv_add_engine_module(media
+  SOURCES src/media/audio.cpp src/media/video.cpp src/media/videowriter.cpp
+  USES core io
+  PRIVATE_LIBS ${OpenCV_LIBS} PkgConfig::LIBAV)
+target_include_directories(dv_media SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+
+dv_add_engine_module(store
+  SOURCES src/store/importer.cpp src/store/project.cpp src/store/schema.cpp src/store/schema.h
+          src/store/sqlite.cpp src/store/sqlite.h
+  USES core io media
+  PRIVATE_LIBS SQLite::SQLite3)
+
+dv_add_engine_module(aam
+  SOURCES src/aam/aammodel.cpp src/aam/fitter.cpp src/aam/landmarkscheme.cpp src/aam/modeldata.h
+          src/aam/modepictures.cpp src/aam/pca.cpp src/aam/pca.h src/aam/procrustes.cpp src/aam/pts.cpp
+          src/aam/tracker.cpp src/aam/triangulation.cpp src/aam/triangulation.h src/aam/warp.cpp src/aam/warp.h
+  USES core io media store
+  PRIVATE_LIBS ${OpenCV_LIBS} Eigen3::Eigen)
+target_include_directories(dv_aam SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+
+dv_add_engine_module(sample
+  SOURCES ${CMAKE_CURRENT_BINARY_DIR}/sampledata.cpp src/sample/articulation.cpp src/sample/mouthmodel.cpp
+          src/sample/phonetics.cpp src/sample/random.h src/sample/renderer.cpp src/sample/samplecorpus.cpp
+          src/sample/sampledata.h
+  USES core io media
+  PRIVATE_LIBS ${OpenCV_LIBS})
+target_include_directories(dv_sample SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+
+# The steps that join modules (annotate, build, track, and later discover and
+# synthesise), so that no module reaches sideways into another.
+dv_add_engine_module(pipeline
+  SOURCES src/pipeline/aamworkflow.cpp
+  USES core io media store aam sample
+  PRIVATE_LIBS ${OpenCV_LIBS})
+target_include_directories(dv_pipeline SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+
+# dv::engine: every module, for the ui, the studio and tests that use the whole engine.
+add_library(dv_engine INTERFACE)
+add_library(dv::engine ALIAS dv_engine)
+target_link_libraries(dv_engine INTERFACE dv::core dv::io dv::media dv::store dv::aam dv::sample dv::pipeline)
+
+# The allowed dependencies, for the include check (tests/check_module_includes.cmake).
+set(_uses "")
+foreach(m IN LISTS DV_ENGINE_MODULES)
+  string(APPEND _uses "set(USES_${m} \"${DV_ENGINE_USES_${m}}\")\n")
+endforeach()
+file(WRITE ${PROJECT_BINARY_DIR}/engine_modules.cmake "set(MODULES \"${DV_ENGINE_MODULES}\")\n${_uses}")

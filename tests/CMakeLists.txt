@@ -12,7 +12,8 @@ function(dv_add_engine_test name)
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE dv::engine dv::warnings dv::sanitizers GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE DV_TEST_DATA_DIR="${DV_TEST_DATA_DIR}")
-  target_include_directories(${name} PRIVATE ${DV_TESTS_DIR}/engine)
+  # White-box tests may include a module's internal headers ("aam/pca.h").
+  target_include_directories(${name} PRIVATE ${DV_TESTS_DIR}/engine ${PROJECT_SOURCE_DIR}/engine/src)
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES LABELS "engine;${ARG_LABELS}")
 endfunction()
@@ -33,3 +34,19 @@ add_test(NAME engine_has_no_qt
   COMMAND ${CMAKE_COMMAND} -DENGINE_DIR=${PROJECT_SOURCE_DIR}/engine
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_engine_has_no_qt.cmake)
 set_tests_properties(engine_has_no_qt PROPERTIES LABELS "engine")
+
+# Each engine module includes only the modules it uses (engine/CMakeLists.txt), and no
+# other module's internals; the fixture proves the check catches each kind of breach.
+add_test(NAME engine_module_boundaries
+  COMMAND ${CMAKE_COMMAND} -DENGINE_DIR=${PROJECT_SOURCE_DIR}/engine
+          -DMODULES_FILE=${PROJECT_BINARY_DIR}/engine_modules.cmake
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_module_includes.cmake)
+add_test(NAME engine_module_boundaries_catch_breaches
+  COMMAND ${CMAKE_COMMAND} -DENGINE_DIR=${DV_TEST_DATA_DIR}/module-check/engine
+          -DMODULES_FILE=${DV_TEST_DATA_DIR}/module-check/modules.cmake
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_module_includes.cmake)
+set_tests_properties(engine_module_boundaries engine_module_boundaries_catch_breaches PROPERTIES LABELS "engine")
+# All three breaches must be named, and the allowed include must not be.
+set_tests_properties(engine_module_boundaries_catch_breaches PROPERTIES
+  PASS_REGULAR_EXPRESSION "public header includes Eigen/Dense.*module io includes aam/modeldata.h, an internal header.*module io includes dv/aam/aammodel.h"
+  FAIL_REGULAR_EXPRESSION "src/aam/fine.cpp")

@@ -5,7 +5,7 @@
 #include "dv/aam/landmarkscheme.h"
 #include "dv/aam/modepictures.h"
 #include "dv/aam/pts.h"
-#include "dv/aam/workflow.h"
+#include "dv/pipeline/aamworkflow.h"
 #include "dv/core/error.h"
 #include "dv/plugin/qtconvert.h"
 #include "dv/store/project.h"
@@ -56,7 +56,7 @@ int runLandmarksImport(Invocation &inv)
             int frames = 0;
             if (!positiveInt(inv, QStringLiteral("frames"), 30, &frames, &code))
                 return code;
-            const int n = dv::aam::annotateFromGroundTruth(*project, frames, inv.progress());
+            const int n = dv::pipeline::annotateFromGroundTruth(*project, frames, inv.progress());
             inv.endProgress();
             inv.out() << Tr::tr("Annotated %n frame(s) from the sample corpus's ground truth (standing in for a "
                                 "person's clicks)", nullptr, n)
@@ -152,9 +152,9 @@ int runLandmarksSuggest(Invocation &inv)
     if (!positiveInt(inv, QStringLiteral("frames"), 20, &frames, &code))
         return code;
     try {
-        const auto suggested = dv::aam::suggestFrames(*project, frames, 3, inv.progress());
+        const auto suggested = dv::pipeline::suggestFrames(*project, frames, 3, inv.progress());
         inv.endProgress();
-        for (const dv::aam::FrameRef &f : suggested)
+        for (const dv::pipeline::FrameRef &f : suggested)
             inv.out() << dv::toQString(project->utteranceSummary(f.utterance)->name) << ' ' << f.frame << '\n';
     } catch (const dv::Error &e) {
         return inv.fail(dv::toQString(e.what()));
@@ -195,7 +195,7 @@ int runAamBuild(Invocation &inv)
     if (!project)
         return code;
     try {
-        const dv::aam::ProjectModel m = dv::aam::buildProjectModel(*project, o, inv.progress());
+        const dv::pipeline::ProjectModel m = dv::pipeline::buildProjectModel(*project, o, inv.progress());
         inv.endProgress();
         inv.out() << Tr::tr("Built model %1: %2").arg(m.id).arg(dv::toQString(m.model.summary())) << Qt::endl;
     } catch (const dv::Error &e) {
@@ -226,7 +226,7 @@ int runAamModes(Invocation &inv)
     if (!QDir().mkpath(dir))
         return inv.fail(Tr::tr("%1: cannot be created").arg(dir));
     try {
-        const auto m = dv::aam::loadNewestModel(*project);
+        const auto m = dv::pipeline::loadNewestModel(*project);
         if (!m)
             return inv.fail(Tr::tr("the project has no appearance model; build one with 'dvtool aam build'"));
         int written = 0;
@@ -261,7 +261,7 @@ int runTrack(Invocation &inv)
     if (!project)
         return code;
     try {
-        const auto m = dv::aam::loadNewestModel(*project);
+        const auto m = dv::pipeline::loadNewestModel(*project);
         if (!m)
             return inv.fail(Tr::tr("the project has no appearance model; build one with 'dvtool aam build'"));
         std::vector<std::int64_t> which;
@@ -271,11 +271,11 @@ int runTrack(Invocation &inv)
                 return inv.fail(Tr::tr("the project has no utterance '%1'").arg(inv.value(QStringLiteral("utterance"))));
             which.push_back(*id);
         }
-        const dv::aam::TrackSummary s = dv::aam::trackProject(*project, *m, which, o, inv.progress());
+        const dv::aam::TrackSummary s = dv::pipeline::trackProject(*project, *m, which, o, inv.progress());
         inv.endProgress();
         inv.out() << Tr::tr("Tracked with model %1: %2").arg(m->id).arg(dv::toQString(s.briefReport())) << Qt::endl;
         // The synthetic sample corpus knows where the points really are: say how close.
-        if (const auto a = dv::aam::trackAccuracy(*project, which))
+        if (const auto a = dv::pipeline::trackAccuracy(*project, which))
             inv.out() << Tr::tr("Against the sample corpus's ground truth: %1").arg(dv::toQString(a->briefReport()))
                       << Qt::endl;
     } catch (const dv::Error &e) {

@@ -7,6 +7,8 @@ function(dv_add_benchmark name)
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE dv::engine dv::warnings benchmark::benchmark ${ARG_LIBS})
   target_compile_definitions(${name} PRIVATE DV_TEST_DATA_DIR="${DV_TEST_DATA_DIR}")
+  # Benchmarks may time a module's internals ("aam/warp.h").
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
 endfunction()
 
 dv_add_benchmark(bench_io SOURCES bench_io.cpp)

@@ -11,6 +11,7 @@
 #include "dv/aam/tracker.h"
 #include "dv/sample/renderer.h"
 #include "dv/sample/samplecorpus.h"
+#include "aam/warp.h"
 
 #include <benchmark/benchmark.h>
 

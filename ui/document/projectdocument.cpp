@@ -205,12 +205,12 @@ bool ProjectDocument::setLandmarks(std::int64_t utterance, std::int64_t frame, c
     return true;
 }
 
-const aam::ProjectModel *ProjectDocument::model()
+const pipeline::ProjectModel *ProjectDocument::model()
 {
     if (!mModelLoaded) {
         mModelLoaded = true;
         try {
-            mModel = aam::loadNewestModel(*mProject);
+            mModel = pipeline::loadNewestModel(*mProject);
         } catch (const Error &e) {
             emit errorOccurred(toQString(e.what()));
         }
@@ -218,18 +218,18 @@ const aam::ProjectModel *ProjectDocument::model()
     return mModel ? &*mModel : nullptr;
 }
 
-aam::ProjectModel ProjectDocument::buildModel(const aam::AamBuildOptions &options, const ProgressCallback &progress)
+pipeline::ProjectModel ProjectDocument::buildModel(const aam::AamBuildOptions &options, const ProgressCallback &progress)
 {
-    return aam::buildProjectModel(*mProject, options, progress);
+    return pipeline::buildProjectModel(*mProject, options, progress);
 }
 
 aam::TrackSummary ProjectDocument::trackUtterances(const std::vector<std::int64_t> &utterances,
                                                   const ProgressCallback &progress)
 {
-    const aam::ProjectModel *m = model();
+    const pipeline::ProjectModel *m = model();
     if (!m)
         throw Error("the project has no appearance model yet: build one in the model editor");
-    return aam::trackProject(*mProject, *m, utterances, {}, progress);
+    return pipeline::trackProject(*mProject, *m, utterances, {}, progress);
 }
 
 void ProjectDocument::modelsChanged()
@@ -260,7 +260,7 @@ const std::vector<StoredTrackFrame> &ProjectDocument::track(std::int64_t utteran
     auto it = mTracks.find(utterance);
     if (it == mTracks.end()) {
         std::vector<StoredTrackFrame> t;
-        if (const aam::ProjectModel *m = model()) {
+        if (const pipeline::ProjectModel *m = model()) {
             try {
                 t = mProject->track(utterance, m->id);
             } catch (const Error &e) {

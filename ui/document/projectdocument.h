@@ -6,7 +6,7 @@
 // writes to the project file first (one transaction) and only then changes the document
 // and emits the matching signal, so what the views show is always what is stored.
 
-#include "dv/aam/workflow.h"
+#include "dv/pipeline/aamworkflow.h"
 #include "dv/core/utterance.h"
 #include "dv/store/project.h"
 
@@ -78,9 +78,9 @@ public:
     bool setLandmarks(std::int64_t utterance, std::int64_t frame, const Shape2d &points, const std::string &source);
 
     // ---- the appearance model and tracks (the project's newest model)
-    const aam::ProjectModel *model();
+    const pipeline::ProjectModel *model();
     // Builds a model from every annotation (on the calling thread; see runInBackground).
-    aam::ProjectModel buildModel(const aam::AamBuildOptions &options, const ProgressCallback &progress);
+    pipeline::ProjectModel buildModel(const aam::AamBuildOptions &options, const ProgressCallback &progress);
     // Tracks utterances (empty: all) with the model; stores the tracks (calling thread).
     aam::TrackSummary trackUtterances(const std::vector<std::int64_t> &utterances, const ProgressCallback &progress);
     // After a build or tracking on another thread: reload and tell the views.
@@ -118,7 +118,7 @@ private:
     std::int64_t mCurrent = 0;
     LabelSelection mSelection;
     std::map<std::int64_t, std::vector<LandmarkAnnotation>> mLandmarks;
-    std::optional<aam::ProjectModel> mModel;
+    std::optional<pipeline::ProjectModel> mModel;
     bool mModelLoaded = false;
     std::map<std::int64_t, std::vector<StoredTrackFrame>> mTracks;
 };

@@ -214,7 +214,7 @@ void LandmarksEditor::setDocument(ProjectDocument *document)
         refreshLists();
     });
     mConnections << connect(document, &ProjectDocument::modelChanged, this, [this] {
-        const aam::ProjectModel *m = mDocument->model();
+        const pipeline::ProjectModel *m = mDocument->model();
         mView->setMesh(m ? m->model.mesh().triangles : std::vector<aam::Triangle>{});
     });
     mConnections << connect(document, &ProjectDocument::utterancesChanged, this, [this] {
@@ -222,7 +222,7 @@ void LandmarksEditor::setDocument(ProjectDocument *document)
         for (const UtteranceSummary &u : mDocument->utterances())
             mUtteranceBox->addItem(toQString(u.name), QVariant::fromValue(qint64(u.id)));
     });
-    const aam::ProjectModel *m = document->model();
+    const pipeline::ProjectModel *m = document->model();
     mView->setMesh(m ? m->model.mesh().triangles : std::vector<aam::Triangle>{});
     showUtterance(document->currentUtterance());
 }
@@ -353,7 +353,7 @@ void LandmarksEditor::refreshLists()
         item->setData(UtteranceRole, QVariant::fromValue(qint64(utt)));
         item->setData(FrameRole, QVariant::fromValue(qint64(frame)));
     }
-    const aam::ProjectModel *m = mDocument->model();
+    const pipeline::ProjectModel *m = mDocument->model();
     // The line is where this utterance's frames get flagged (see tracker.h).
     std::vector<double> fitted;
     for (std::size_t k = 0; k < residuals.size(); ++k)
@@ -406,7 +406,7 @@ void LandmarksEditor::placeMeanShape()
         return;
     const QImage frame = mView->image();
     Shape2d shape;
-    if (const aam::ProjectModel *m = mDocument->model()) {
+    if (const pipeline::ProjectModel *m = mDocument->model()) {
         // The mean shape, placed where the nearest known shape of this utterance is.
         bool annotated = false;
         Shape2d near = currentShape(&annotated);
@@ -470,7 +470,7 @@ void LandmarksEditor::fitHere()
 {
     if (!mDocument)
         return;
-    const aam::ProjectModel *m = mDocument->model();
+    const pipeline::ProjectModel *m = mDocument->model();
     if (!m) {
         emit statusMessage(tr("There is no appearance model yet: build one in the model editor."));
         return;
@@ -509,17 +509,17 @@ void LandmarksEditor::suggestFrames()
     if (!mDocument)
         return;
     QString error;
-    std::vector<aam::FrameRef> refs;
+    std::vector<pipeline::FrameRef> refs;
     ProjectDocument *doc = mDocument;
     const TaskResult r = runInBackground(mSplitter, tr("Looking for frames worth annotating..."),
                                          [&](const ProgressCallback &progress) {
-                                             refs = aam::suggestFrames(doc->project(), 20, 3, progress);
+                                             refs = pipeline::suggestFrames(doc->project(), 20, 3, progress);
                                          },
                                          &error);
     if (r == TaskResult::Failed)
         emit statusMessage(error);
     mSuggestions.clear();
-    for (const aam::FrameRef &f : refs)
+    for (const pipeline::FrameRef &f : refs)
         mSuggestions.emplace_back(f.utterance, f.frame);
     refreshLists();
     emit statusMessage(tr("%n frame(s) suggested in the Frames list", nullptr, int(mSuggestions.size())));

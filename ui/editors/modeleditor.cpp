@@ -154,7 +154,7 @@ void ModelEditor::refresh()
     int annotated = 0;
     for (const UtteranceSummary &u : mDocument->utterances())
         annotated += u.annotatedFrames;
-    const aam::ProjectModel *m = mDocument->model();
+    const pipeline::ProjectModel *m = mDocument->model();
     QString status = tr("%n annotated frame(s) in the project.", nullptr, annotated);
     if (annotated < 3)
         status += QLatin1Char(' ') + tr("Annotate at least 3 frames in the landmarks editor to build a model.");
@@ -208,7 +208,7 @@ void ModelEditor::rebuildSliders()
     mSliders.clear();
     delete mSliderBox->layout();
     qDeleteAll(mSliderBox->findChildren<QLabel *>(QString(), Qt::FindDirectChildrenOnly));
-    const aam::ProjectModel *m = mDocument ? mDocument->model() : nullptr;
+    const pipeline::ProjectModel *m = mDocument ? mDocument->model() : nullptr;
     mReset->setEnabled(m != nullptr);
     if (!m) {
         mSliderBox->setMinimumHeight(0);
@@ -253,7 +253,7 @@ void ModelEditor::rebuildSliders()
 
 void ModelEditor::renderInstance()
 {
-    const aam::ProjectModel *m = mDocument ? mDocument->model() : nullptr;
+    const pipeline::ProjectModel *m = mDocument ? mDocument->model() : nullptr;
     if (!m)
         return;
     // Shape and appearance sliders add to each other; combined modes add through eq 3.

@@ -12,7 +12,7 @@
 // The view edits nothing itself: it asks for a move with movePoints(), and the editor
 // turns that into an undo command. Coordinates in the API are image pixels.
 
-#include "dv/aam/warp.h"
+#include "dv/aam/mesh.h"
 #include "dv/core/geometry.h"
 
 #include <QImage>

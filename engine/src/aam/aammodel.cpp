@@ -1,7 +1,8 @@
 #include "modeldata.h"
 
 #include "dv/aam/fitter.h"
-#include "dv/aam/pca.h"
+#include "pca.h"
+#include "triangulation.h"
 #include "dv/aam/procrustes.h"
 #include "dv/core/error.h"
 

@@ -88,7 +88,7 @@ Eigen::VectorXf texture(const Data::Level &L, const std::vector<GreyImage> &pyra
 
 void finish(const AamModel &model, const std::vector<GreyImage> &pyramid, FitResult &r)
 {
-    const Data &d = model.data();
+    const Data &d = modelData(model);
     const Data::Level &L = d.levels.front();
     const Eigen::VectorXf e = texture(L, pyramid, r.shape) - L.a0;
     const Eigen::VectorXf lambda = L.a.transpose() * e;
@@ -114,7 +114,7 @@ FitResult evaluate(const AamModel &model, const std::vector<GreyImage> &pyramid,
 FitResult fit(const AamModel &model, const std::vector<GreyImage> &pyramid, const Shape2d &start,
               const FitOptions &options)
 {
-    const Data &d = model.data();
+    const Data &d = modelData(model);
     if (int(start.size()) != d.points)
         throw Error("the starting shape has " + std::to_string(start.size()) + " points; the model has " +
                     std::to_string(d.points));

@@ -2,7 +2,7 @@
 // The inside of an AamModel (private to the engine): Eigen matrices per pyramid level.
 
 #include "dv/aam/aammodel.h"
-#include "dv/aam/warp.h"
+#include "warp.h"
 
 #include <Eigen/Dense>
 
@@ -70,5 +70,11 @@ struct AamModel::Data
 
 // Texture helpers shared by building and fitting.
 void normaliseTexture(Eigen::VectorXf &t);
+
+// The model's inside, for the fitter and tracker. The model must not be null.
+inline const AamModel::Data &modelData(const AamModel &model)
+{
+    return *model.d;
+}
 
 } // namespace dv::aam

@@ -1,4 +1,4 @@
-#include "dv/aam/pca.h"
+#include "pca.h"
 
 #include "dv/core/error.h"
 

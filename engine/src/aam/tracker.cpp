@@ -67,7 +67,7 @@ public:
 
     bool failed(const FitResult &r, const Shape2d *previous) const
     {
-        return r.residual > mModel.data().residualThreshold * mOptions.residualFactor || implausible(r, previous);
+        return r.residual > modelData(mModel).residualThreshold * mOptions.residualFactor || implausible(r, previous);
     }
 
     bool implausible(const FitResult &r, const Shape2d *previous) const
@@ -223,7 +223,7 @@ std::vector<TrackedFrame> trackVideo(const AamModel &model, const TrackInput &in
         throw Error(why);
     const auto t0 = std::chrono::steady_clock::now();
     std::vector<std::vector<TrackedFrame>> all{Tracker(model, input, options).run(progress)};
-    flagRun(all, model.data().residualThreshold * options.residualFactor, options.outlierMads);
+    flagRun(all, modelData(model).residualThreshold * options.residualFactor, options.outlierMads);
     summarise(all, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), summary);
     return std::move(all.front());
 }
@@ -246,7 +246,7 @@ std::vector<std::vector<TrackedFrame>> trackVideos(const AamModel &model, const 
             return !progress || progress(double(done) / double(inputs.size()), "tracking");
         });
     reportProgress(progress, 1.0, "done");
-    flagRun(results, model.data().residualThreshold * options.residualFactor, options.outlierMads);
+    flagRun(results, modelData(model).residualThreshold * options.residualFactor, options.outlierMads);
     summarise(results, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), summary);
     return results;
 }

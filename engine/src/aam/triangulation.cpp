@@ -1,4 +1,4 @@
-#include "dv/aam/triangulation.h"
+#include "triangulation.h"
 
 #include "dv/core/error.h"
 

@@ -1,4 +1,4 @@
-#include "dv/aam/warp.h"
+#include "warp.h"
 
 #include "dv/core/error.h"
 

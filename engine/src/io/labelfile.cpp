@@ -2,7 +2,7 @@
 
 #include "dv/core/error.h"
 #include "dv/io/segmentlabels.h"
-#include "textcodec.h"
+#include "dv/io/textcodec.h"
 
 #include <algorithm>
 #include <array>

@@ -1,7 +1,7 @@
 #include "dv/io/segmentlabels.h"
 
 #include "dv/core/error.h"
-#include "textcodec.h"
+#include "dv/io/textcodec.h"
 
 #include <cmath>
 #include <cstdio>

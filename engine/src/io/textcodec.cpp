@@ -1,4 +1,4 @@
-#include "textcodec.h"
+#include "dv/io/textcodec.h"
 
 #include "dv/core/error.h"
 

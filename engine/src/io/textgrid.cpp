@@ -1,7 +1,7 @@
 #include "dv/io/textgrid.h"
 
 #include "dv/core/error.h"
-#include "textcodec.h"
+#include "dv/io/textcodec.h"
 
 #include <array>
 #include <cmath>

@@ -1,7 +1,7 @@
 #include "dv/media/audio.h"
 
 #include "dv/core/error.h"
-#include "io/textcodec.h"
+#include "dv/io/textcodec.h"
 
 #include <algorithm>
 #include <array>

@@ -1,7 +1,7 @@
 #include "dv/sample/phonetics.h"
 
 #include "dv/core/error.h"
-#include "io/textcodec.h"
+#include "dv/io/textcodec.h"
 #include "sampledata.h"
 
 #include <algorithm>

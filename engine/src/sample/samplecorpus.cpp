@@ -6,7 +6,7 @@
 #include "dv/io/textgrid.h"
 #include "dv/media/videowriter.h"
 #include "dv/sample/renderer.h"
-#include "io/textcodec.h"
+#include "dv/io/textcodec.h"
 #include "random.h"
 
 #include <opencv2/core.hpp>

@@ -6,7 +6,7 @@
 #include "dv/media/audio.h"
 #include "dv/media/video.h"
 #include "dv/store/project.h"
-#include "io/textcodec.h"
+#include "dv/io/textcodec.h"
 
 #include <algorithm>
 #include <cctype>

@@ -3,7 +3,7 @@
 // and see its status change in the corpus table. Screenshots of each.
 
 #include "document/projectdocument.h"
-#include "dv/aam/workflow.h"
+#include "dv/pipeline/aamworkflow.h"
 #include "dv/plugin/pluginmanager.h"
 #include "dv/sample/samplecorpus.h"
 #include "dv/store/importer.h"
@@ -68,7 +68,7 @@ void test_LandmarksEditor::initTestCase()
     ImportOptions io;
     io.synthetic = true;
     QCOMPARE(importSources(*p, planFolderImport(o.outDir).sources, io).imported, 4);
-    QCOMPARE(aam::annotateFromGroundTruth(*p, 12), 12);
+    QCOMPARE(pipeline::annotateFromGroundTruth(*p, 12), 12);
 }
 
 void test_LandmarksEditor::init()

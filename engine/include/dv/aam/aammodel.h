@@ -9,7 +9,7 @@
 // bytes the project stores.
 
 #include "dv/aam/landmarkscheme.h"
-#include "dv/aam/triangulation.h"
+#include "dv/aam/mesh.h"
 #include "dv/core/geometry.h"
 #include "dv/core/image.h"
 #include "dv/core/progress.h"
@@ -121,10 +121,12 @@ public:
     // "8 shape modes (95.1%), 6 + 9 appearance modes, c 20-D, from 30 frames".
     std::string summary() const;
 
+    // The inside (Eigen matrices per pyramid level) is internal to the aam module:
+    // engine/src/aam/modeldata.h.
     struct Data;
-    const Data &data() const { return *d; }
 
 private:
+    friend const Data &modelData(const AamModel &model);
     std::shared_ptr<const Data> d;
 };
 

@@ -7,7 +7,7 @@
 // After the shape converges, the appearance parameters come by projection, then c.
 
 #include "dv/aam/aammodel.h"
-#include "dv/aam/warp.h"
+#include "dv/aam/greyimage.h"
 
 #include <vector>
 

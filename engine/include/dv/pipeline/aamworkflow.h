@@ -17,7 +17,13 @@ namespace dv {
 class Project;
 }
 
-namespace dv::aam {
+namespace dv::pipeline {
+
+using aam::AamBuildOptions;
+using aam::AamModel;
+using aam::TrackOptions;
+using aam::TrackSummary;
+
 
 struct FrameRef
 {
@@ -81,4 +87,4 @@ struct TrackAccuracy
 std::optional<TrackAccuracy> trackAccuracy(const Project &project, const std::vector<std::int64_t> &utterances = {},
                                            double failure = 0.05);
 
-} // namespace dv::aam
+} // namespace dv::pipeline

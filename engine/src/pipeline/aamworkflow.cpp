@@ -1,4 +1,4 @@
-#include "dv/aam/workflow.h"
+#include "dv/pipeline/aamworkflow.h"
 
 #include "dv/aam/landmarkscheme.h"
 #include "dv/aam/procrustes.h"
@@ -16,7 +16,10 @@
 #include <map>
 #include <set>
 
-namespace dv::aam {
+namespace dv::pipeline {
+
+using namespace dv::aam;
+
 
 std::vector<std::size_t> farthestPoints(const std::vector<std::vector<double>> &features, int count)
 {
@@ -301,4 +304,4 @@ std::optional<TrackAccuracy> trackAccuracy(const Project &project, const std::ve
     return a;
 }
 
-} // namespace dv::aam
+} // namespace dv::pipeline

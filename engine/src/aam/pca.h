@@ -1,4 +1,5 @@
 #pragma once
+// Internal to the aam module.
 // Principal component analysis keeping a fraction of the variance (§4.1: "the
 // dimensionality of each of the respective models is selected such that a given
 // proportion (we used 95%) of the total variation is captured").

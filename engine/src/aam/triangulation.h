@@ -1,22 +1,16 @@
 #pragma once
+// Internal to the aam module.
 // The mesh of a landmark scheme: a triangulation of its mean shape that respects the
 // contours (no triangle crosses the inner or outer lip line), and the appearance segment
 // of each triangle (§4.1: a multi-segment AAM models the inner mouth apart from the rest).
 
 #include "dv/aam/landmarkscheme.h"
-#include "dv/aam/warp.h"
+#include "dv/aam/mesh.h"
+#include "dv/core/geometry.h"
 
 #include <vector>
 
 namespace dv::aam {
-
-enum class Segment { InnerMouth = 0, Face = 1 };
-
-struct Mesh
-{
-    std::vector<Triangle> triangles;
-    std::vector<Segment> segments; // per triangle
-};
 
 // Triangulates `meanShape` (any frame: image or reference) of `scheme`: the inner mouth as
 // a strip between the upper and lower inner lip, each lip as a band between its outer and

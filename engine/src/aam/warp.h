@@ -1,4 +1,5 @@
 #pragma once
+// Internal to the aam module.
 // The piecewise-affine warp of an AAM: a triangulated reference shape defines a
 // reference frame of pixels; any other shape with the same triangles maps each reference
 // pixel to an image point by the affine map of the triangle it lies in. The
@@ -7,28 +8,15 @@
 //
 // Pixel centres are at integer coordinates (OpenCV's convention).
 
+#include "dv/aam/greyimage.h"
+#include "dv/aam/mesh.h"
 #include "dv/core/geometry.h"
-#include "dv/core/image.h"
 
 #include <array>
 #include <cstdint>
 #include <vector>
 
 namespace dv::aam {
-
-using Triangle = std::array<int, 3>;
-
-// A grey image in floating point, row-major, for fitting.
-struct GreyImage
-{
-    int width = 0;
-    int height = 0;
-    std::vector<float> pixels;
-
-    float at(int x, int y) const { return pixels[std::size_t(y) * std::size_t(width) + std::size_t(x)]; }
-    // Bilinear sample at (x, y); outside the image the border value continues.
-    float sample(double x, double y) const;
-};
 
 class PiecewiseAffineWarp
 {
@@ -65,8 +53,5 @@ private:
     std::vector<Pixel> mPixels;
     std::vector<int> mIndex;
 };
-
-// Grey levels of an RGB or grey image, in [0, 255].
-GreyImage toGrey(const Image &image);
 
 } // namespace dv::aam

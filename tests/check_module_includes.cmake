@@ -1,0 +1,48 @@
+# Fails when an engine module includes what it must not see:
+#  - a public header of a module it does not USE (engine/CMakeLists.txt, dv_add_engine_module),
+#  - another module's internal header (engine/src/<other>/...),
+#  - a heavy third-party header (OpenCV, Eigen, SQLite, Ceres, METIS, VTK) from a public
+#    header in engine/include/, where it would spread into every includer,
+# and when a folder under engine/src is no registered module.
+#
+#   cmake -DENGINE_DIR=<engine> -DMODULES_FILE=<build>/engine_modules.cmake -P check_module_includes.cmake
+cmake_minimum_required(VERSION 3.25)
+include("${MODULES_FILE}")
+set(bad "")
+file(GLOB folders LIST_DIRECTORIES true RELATIVE "${ENGINE_DIR}/src" "${ENGINE_DIR}/src/*")
+foreach(folder IN LISTS folders)
+  if(IS_DIRECTORY "${ENGINE_DIR}/src/${folder}" AND NOT folder IN_LIST MODULES)
+    list(APPEND bad "engine/src/${folder} is not a module registered with dv_add_engine_module")
+  endif()
+endforeach()
+set(nfiles 0)
+foreach(m IN LISTS MODULES)
+  file(GLOB_RECURSE files "${ENGINE_DIR}/src/${m}/*.h" "${ENGINE_DIR}/src/${m}/*.cpp" "${ENGINE_DIR}/include/dv/${m}/*.h")
+  foreach(f IN LISTS files)
+    math(EXPR nfiles "${nfiles} + 1")
+    file(RELATIVE_PATH rel "${ENGINE_DIR}" "${f}")
+    file(STRINGS "${f}" lines REGEX "^[ \t]*#[ \t]*include[ \t]*[<\"]")
+    foreach(line IN LISTS lines)
+      string(REGEX REPLACE "^[ \t]*#[ \t]*include[ \t]*[<\"]([^>\"]*)[>\"].*" "\\1" inc "${line}")
+      if(inc MATCHES "^dv/([a-z]+)/")
+        set(target "${CMAKE_MATCH_1}")
+        if(NOT target STREQUAL m AND NOT target IN_LIST USES_${m})
+          list(APPEND bad "${rel}: module ${m} includes ${inc}, but does not use module ${target} (uses: ${USES_${m}})")
+        endif()
+      elseif(line MATCHES "\"" AND inc MATCHES "^([a-z]+)/")
+        if(NOT CMAKE_MATCH_1 STREQUAL m)
+          list(APPEND bad "${rel}: module ${m} includes ${inc}, an internal header of module ${CMAKE_MATCH_1}")
+        endif()
+      endif()
+      if(rel MATCHES "^include/" AND inc MATCHES "^(opencv2/|Eigen/|eigen3/|sqlite3\\.h|ceres/|metis\\.h|vtk)")
+        list(APPEND bad "${rel}: public header includes ${inc}, but third-party headers stay inside the module")
+      endif()
+    endforeach()
+  endforeach()
+endforeach()
+if(bad)
+  list(SORT bad)
+  list(JOIN bad "\n" msg)
+  message(FATAL_ERROR "engine module boundaries broken:\n${msg}")
+endif()
+message(STATUS "engine modules: ${nfiles} files, every include within the allowed dependencies")
