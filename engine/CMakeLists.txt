@@ -63,13 +63,14 @@ dv_add_engine_module(media
 target_include_directories(dv_media SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 
 dv_add_engine_module(store
-  SOURCES src/store/importer.cpp src/store/project.cpp src/store/schema.cpp src/store/schema.h
-          src/store/sqlite.cpp src/store/sqlite.h
+  SOURCES src/store/corpusstore.cpp src/store/database.cpp src/store/importer.cpp src/store/modelstore.cpp
+          src/store/project.cpp src/store/schema.cpp src/store/schema.h
   USES core io media
   PRIVATE_LIBS SQLite::SQLite3)
 
 dv_add_engine_module(aam
-  SOURCES src/aam/aammodel.cpp src/aam/fitter.cpp src/aam/landmarkscheme.cpp src/aam/modeldata.h
+  SOURCES src/aam/aammodel.cpp src/aam/fitter.cpp src/aam/landmarkscheme.cpp src/aam/landmarkstore.cpp
+          src/aam/modeldata.h src/aam/shapeblob.h src/aam/trackstore.cpp
           src/aam/modepictures.cpp src/aam/pca.cpp src/aam/pca.h src/aam/procrustes.cpp src/aam/pts.cpp
           src/aam/tracker.cpp src/aam/triangulation.cpp src/aam/triangulation.h src/aam/warp.cpp src/aam/warp.h
   USES core io media store
@@ -87,7 +88,7 @@ target_include_directories(dv_sample SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 # The steps that join modules (annotate, build, track, and later discover and
 # synthesise), so that no module reaches sideways into another.
 dv_add_engine_module(pipeline
-  SOURCES src/pipeline/aamworkflow.cpp
+  SOURCES src/pipeline/aamworkflow.cpp src/pipeline/projectreport.cpp
   USES core io media store aam sample
   PRIVATE_LIBS ${OpenCV_LIBS})
 target_include_directories(dv_pipeline SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

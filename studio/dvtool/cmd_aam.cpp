@@ -3,11 +3,13 @@
 #include "cli.h"
 
 #include "dv/aam/landmarkscheme.h"
+#include "dv/aam/landmarkstore.h"
 #include "dv/aam/modepictures.h"
 #include "dv/aam/pts.h"
-#include "dv/pipeline/aamworkflow.h"
 #include "dv/core/error.h"
+#include "dv/pipeline/aamworkflow.h"
 #include "dv/plugin/qtconvert.h"
+#include "dv/store/corpusstore.h"
 #include "dv/store/project.h"
 
 #include <QDir>
@@ -91,17 +93,17 @@ int runLandmarksImport(Invocation &inv)
                 utterance = m.captured(1);
                 frame = m.captured(2).toLongLong();
             }
-            const auto id = project->findUtterance(dv::toStdString(utterance));
+            const auto id = dv::CorpusStore(*project).findUtterance(dv::toStdString(utterance));
             if (!id)
                 return inv.fail(Tr::tr("%1: the project has no utterance '%2'").arg(file, utterance));
-            const auto summary = project->utteranceSummary(*id);
+            const auto summary = dv::CorpusStore(*project).utteranceSummary(*id);
             if (frame < 0 || frame >= summary->frameCount)
                 return inv.fail(Tr::tr("%1: utterance '%2' has no frame %3 (it has %4)")
                                     .arg(file, utterance)
                                     .arg(frame)
                                     .arg(summary->frameCount));
             const dv::Shape2d shape = dv::aam::readPtsForScheme(dv::toPath(file), scheme);
-            project->setLandmarks(*id, {frame, scheme.name(), shape, "imported"});
+            dv::LandmarkStore(*project).setLandmarks(*id, {frame, scheme.name(), shape, "imported"});
             ++imported;
         }
         inv.out() << Tr::tr("Imported %n landmark file(s)", nullptr, imported) << Qt::endl;
@@ -126,10 +128,10 @@ int runLandmarksExport(Invocation &inv)
         return inv.fail(Tr::tr("%1: cannot be created").arg(out));
     int written = 0;
     try {
-        for (const dv::UtteranceSummary &u : project->utterances()) {
+        for (const dv::UtteranceSummary &u : dv::CorpusStore(*project).utterances()) {
             if (inv.isSet(QStringLiteral("utterance")) && dv::toQString(u.name) != inv.value(QStringLiteral("utterance")))
                 continue;
-            for (const dv::LandmarkAnnotation &a : project->landmarks(u.id)) {
+            for (const dv::LandmarkAnnotation &a : dv::LandmarkStore(*project).landmarks(u.id)) {
                 const QString file = QStringLiteral("%1/%2_%3.pts").arg(out, dv::toQString(u.name)).arg(a.frame);
                 dv::aam::writePts(dv::toPath(file), a.points);
                 ++written;
@@ -155,7 +157,7 @@ int runLandmarksSuggest(Invocation &inv)
         const auto suggested = dv::pipeline::suggestFrames(*project, frames, 3, inv.progress());
         inv.endProgress();
         for (const dv::pipeline::FrameRef &f : suggested)
-            inv.out() << dv::toQString(project->utteranceSummary(f.utterance)->name) << ' ' << f.frame << '\n';
+            inv.out() << dv::toQString(dv::CorpusStore(*project).utteranceSummary(f.utterance)->name) << ' ' << f.frame << '\n';
     } catch (const dv::Error &e) {
         return inv.fail(dv::toQString(e.what()));
     }
@@ -266,7 +268,7 @@ int runTrack(Invocation &inv)
             return inv.fail(Tr::tr("the project has no appearance model; build one with 'dvtool aam build'"));
         std::vector<std::int64_t> which;
         if (inv.isSet(QStringLiteral("utterance"))) {
-            const auto id = project->findUtterance(dv::toStdString(inv.value(QStringLiteral("utterance"))));
+            const auto id = dv::CorpusStore(*project).findUtterance(dv::toStdString(inv.value(QStringLiteral("utterance"))));
             if (!id)
                 return inv.fail(Tr::tr("the project has no utterance '%1'").arg(inv.value(QStringLiteral("utterance"))));
             which.push_back(*id);

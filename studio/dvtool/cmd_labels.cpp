@@ -6,6 +6,7 @@
 #include "dv/plugin/labelio.h"
 #include "dv/plugin/pluginmanager.h"
 #include "dv/plugin/qtconvert.h"
+#include "dv/store/corpusstore.h"
 #include "dv/store/project.h"
 
 #include <QFileInfo>
@@ -48,16 +49,16 @@ int runLabels(Invocation &inv)
 
     try {
         auto project = dv::Project::open(dv::toPath(projectPath), dv::OpenMode::ReadOnly);
-        const auto id = project->findUtterance(dv::toStdString(name));
+        const auto id = dv::CorpusStore(*project).findUtterance(dv::toStdString(name));
         if (!id) {
             QStringList names;
-            for (const auto &u : project->utterances())
+            for (const auto &u : dv::CorpusStore(*project).utterances())
                 names << dv::toQString(u.name);
             const QString list = names.size() > 8 ? names.mid(0, 8).join(QStringLiteral(", ")) + QStringLiteral(", ...")
                                                   : names.join(QStringLiteral(", "));
             return inv.fail(Tr::tr("%1 has no utterance '%2' (it has: %3)").arg(projectPath, name, list));
         }
-        const dv::Utterance u = project->loadUtterance(*id);
+        const dv::Utterance u = dv::CorpusStore(*project).loadUtterance(*id);
         if (u.tiers.tiers.empty())
             return inv.fail(Tr::tr("utterance '%1' has no tiers to export").arg(name));
         QString error;

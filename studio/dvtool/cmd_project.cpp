@@ -3,9 +3,11 @@
 #include "cli.h"
 
 #include "dv/core/error.h"
+#include "dv/pipeline/projectreport.h"
 #include "dv/plugin/labelio.h"
 #include "dv/plugin/pluginmanager.h"
 #include "dv/plugin/qtconvert.h"
+#include "dv/store/corpusstore.h"
 #include "dv/store/importer.h"
 #include "dv/store/project.h"
 
@@ -123,7 +125,7 @@ int runImport(Invocation &inv)
     return summary.failed > 0 ? Failure : Success;
 }
 
-QJsonObject utteranceJson(const dv::UtteranceSummary &u)
+QJsonObject utteranceJson(const dv::UtteranceSummary &u, const dv::pipeline::UtteranceProgress &progress)
 {
     QJsonObject o;
     o[QStringLiteral("id")] = qint64(u.id);
@@ -137,9 +139,9 @@ QJsonObject utteranceJson(const dv::UtteranceSummary &u)
     o[QStringLiteral("words")] = u.wordCount;
     o[QStringLiteral("tiers")] = u.tierCount;
     o[QStringLiteral("synthetic")] = u.synthetic;
-    o[QStringLiteral("annotatedFrames")] = u.annotatedFrames;
-    o[QStringLiteral("trackedFrames")] = u.trackedFrames;
-    o[QStringLiteral("flaggedFrames")] = u.flaggedFrames;
+    o[QStringLiteral("annotatedFrames")] = progress.annotatedFrames;
+    o[QStringLiteral("trackedFrames")] = progress.trackedFrames;
+    o[QStringLiteral("flaggedFrames")] = progress.flaggedFrames;
     return o;
 }
 
@@ -148,8 +150,14 @@ int runInfo(Invocation &inv)
     std::unique_ptr<dv::Project> project;
     try {
         project = dv::Project::open(dv::toPath(inv.args().at(0)), dv::OpenMode::ReadOnly);
-        const dv::ProjectSummary s = project->summary();
-        const auto utterances = project->utterances();
+        const dv::pipeline::ProjectReport report = dv::pipeline::projectReport(*project);
+        const dv::CorpusSummary &s = report.corpus;
+        const auto utterances = dv::CorpusStore(*project).utterances();
+        const auto progress = dv::pipeline::utteranceProgress(*project);
+        auto progressOf = [&](std::int64_t id) {
+            const auto it = progress.find(id);
+            return it == progress.end() ? dv::pipeline::UtteranceProgress{} : it->second;
+        };
         if (inv.isSet(QStringLiteral("json"))) {
             QJsonObject o;
             o[QStringLiteral("path")] = dv::toQString(s.path);
@@ -166,12 +174,12 @@ int runInfo(Invocation &inv)
             o[QStringLiteral("frameRates")] = rates;
             QJsonArray list;
             for (const auto &u : utterances)
-                list.append(utteranceJson(u));
+                list.append(utteranceJson(u, progressOf(u.id)));
             o[QStringLiteral("utteranceList")] = list;
             inv.out() << QJsonDocument(o).toJson(QJsonDocument::Indented);
             return Success;
         }
-        inv.out() << dv::toQString(s.briefReport());
+        inv.out() << dv::toQString(report.briefReport());
         if (inv.isSet(QStringLiteral("utterances")) && !utterances.empty()) {
             inv.out() << '\n'
                       << QStringLiteral("%1 %2 %3 %4 %5 %6 %7 %8\n")
@@ -180,15 +188,16 @@ int runInfo(Invocation &inv)
                                   Tr::tr("phones").rightJustified(7), Tr::tr("annotated").rightJustified(9),
                                   Tr::tr("tracked").rightJustified(8), Tr::tr("flagged").rightJustified(8));
             for (const auto &u : utterances) {
+                const dv::pipeline::UtteranceProgress p = progressOf(u.id);
                 inv.out() << QStringLiteral("%1 %2 %3 %4 %5 %6 %7 %8\n")
                                  .arg(dv::toQString(u.name).leftJustified(24))
                                  .arg(QString::number(u.duration, 'f', 2).rightJustified(9))
                                  .arg(QString::number(u.frameCount).rightJustified(7))
                                  .arg(dv::toQString(u.fps.describe()).rightJustified(10))
                                  .arg(QString::number(u.phoneCount).rightJustified(7))
-                                 .arg(QString::number(u.annotatedFrames).rightJustified(9))
-                                 .arg(QString::number(u.trackedFrames).rightJustified(8))
-                                 .arg(QString::number(u.flaggedFrames).rightJustified(8));
+                                 .arg(QString::number(p.annotatedFrames).rightJustified(9))
+                                 .arg(QString::number(p.trackedFrames).rightJustified(8))
+                                 .arg(QString::number(p.flaggedFrames).rightJustified(8));
             }
         }
     } catch (const dv::Error &e) {

@@ -1,8 +1,11 @@
 #include "projectdocument.h"
 
+#include "dv/aam/landmarkstore.h"
+#include "dv/aam/trackstore.h"
 #include "dv/core/error.h"
 #include "dv/core/phoneset.h"
 #include "dv/plugin/qtconvert.h"
+#include "dv/store/corpusstore.h"
 #include "dv/store/importer.h"
 #include "dv/store/project.h"
 
@@ -56,7 +59,7 @@ const Utterance *ProjectDocument::utterance(std::int64_t id)
     if (it != mLoaded.end())
         return &it->second;
     try {
-        auto [pos, inserted] = mLoaded.emplace(id, mProject->loadUtterance(id));
+        auto [pos, inserted] = mLoaded.emplace(id, dv::CorpusStore(*mProject).loadUtterance(id));
         return &pos->second;
     } catch (const Error &e) {
         emit errorOccurred(toQString(e.what()));
@@ -64,10 +67,17 @@ const Utterance *ProjectDocument::utterance(std::int64_t id)
     }
 }
 
+pipeline::UtteranceProgress ProjectDocument::progress(std::int64_t id) const
+{
+    const auto it = mProgress.find(id);
+    return it == mProgress.end() ? pipeline::UtteranceProgress{} : it->second;
+}
+
 void ProjectDocument::reloadUtterances()
 {
     try {
-        mSummaries = mProject->utterances();
+        mSummaries = dv::CorpusStore(*mProject).utterances();
+        mProgress = pipeline::utteranceProgress(*mProject);
     } catch (const Error &e) {
         emit errorOccurred(toQString(e.what()));
     }
@@ -115,7 +125,7 @@ bool ProjectDocument::setTier(std::int64_t id, int index, const Tier &tier)
     if (!u || index < 0 || index >= int(u->tiers.tiers.size()))
         return false;
     try {
-        mProject->setTier(id, index, tier);
+        dv::CorpusStore(*mProject).setTier(id, index, tier);
     } catch (const Error &e) {
         emit errorOccurred(toQString(e.what()));
         return false;
@@ -155,7 +165,7 @@ const std::vector<LandmarkAnnotation> &ProjectDocument::landmarks(std::int64_t u
     if (it == mLandmarks.end()) {
         std::vector<LandmarkAnnotation> loaded;
         try {
-            loaded = mProject->landmarks(utterance);
+            loaded = dv::LandmarkStore(*mProject).landmarks(utterance);
         } catch (const Error &e) {
             emit errorOccurred(toQString(e.what()));
         }
@@ -179,9 +189,9 @@ bool ProjectDocument::setLandmarks(std::int64_t utterance, std::int64_t frame, c
     std::vector<LandmarkAnnotation> &list = const_cast<std::vector<LandmarkAnnotation> &>(landmarks(utterance));
     try {
         if (points.empty())
-            mProject->removeLandmarks(utterance, frame);
+            dv::LandmarkStore(*mProject).removeLandmarks(utterance, frame);
         else
-            mProject->setLandmarks(utterance, {frame, "lips-and-jaw-34", points, source});
+            dv::LandmarkStore(*mProject).setLandmarks(utterance, {frame, "lips-and-jaw-34", points, source});
     } catch (const Error &e) {
         emit errorOccurred(toQString(e.what()));
         return false;
@@ -197,10 +207,7 @@ bool ProjectDocument::setLandmarks(std::int64_t utterance, std::int64_t frame, c
         list.push_back({frame, "lips-and-jaw-34", points, source});
         std::sort(list.begin(), list.end(), [](const auto &a, const auto &b) { return a.frame < b.frame; });
     }
-    for (UtteranceSummary &s : mSummaries) {
-        if (s.id == utterance)
-            s.annotatedFrames = int(list.size());
-    }
+    mProgress[utterance].annotatedFrames = int(list.size());
     emit landmarksChanged(utterance, frame);
     return true;
 }
@@ -238,16 +245,7 @@ void ProjectDocument::modelsChanged()
     mModel.reset();
     mTracks.clear();
     try {
-        const auto fresh = mProject->utterances();
-        for (UtteranceSummary &s : mSummaries) {
-            for (const UtteranceSummary &f : fresh) {
-                if (f.id == s.id) {
-                    s.annotatedFrames = f.annotatedFrames;
-                    s.trackedFrames = f.trackedFrames;
-                    s.flaggedFrames = f.flaggedFrames;
-                }
-            }
-        }
+        mProgress = pipeline::utteranceProgress(*mProject);
     } catch (const Error &e) {
         emit errorOccurred(toQString(e.what()));
     }
@@ -262,7 +260,7 @@ const std::vector<StoredTrackFrame> &ProjectDocument::track(std::int64_t utteran
         std::vector<StoredTrackFrame> t;
         if (const pipeline::ProjectModel *m = model()) {
             try {
-                t = mProject->track(utterance, m->id);
+                t = dv::TrackStore(*mProject).track(utterance, m->id);
             } catch (const Error &e) {
                 emit errorOccurred(toQString(e.what()));
             }

@@ -6,8 +6,11 @@
 // writes to the project file first (one transaction) and only then changes the document
 // and emits the matching signal, so what the views show is always what is stored.
 
-#include "dv/pipeline/aamworkflow.h"
+#include "dv/aam/landmarkstore.h"
+#include "dv/aam/trackstore.h"
 #include "dv/core/utterance.h"
+#include "dv/pipeline/aamworkflow.h"
+#include "dv/pipeline/projectreport.h"
 #include "dv/store/project.h"
 
 #include <QObject>
@@ -58,6 +61,8 @@ public:
 
     // ---- utterances
     const std::vector<UtteranceSummary> &utterances() const { return mSummaries; }
+    // Annotated, tracked and flagged frames of an utterance (zero when none).
+    pipeline::UtteranceProgress progress(std::int64_t id) const;
     // Loads (once) and returns the utterance; null if there is no such id.
     const Utterance *utterance(std::int64_t id);
     // Re-reads the list from the project (after an import).
@@ -114,6 +119,7 @@ private:
     std::unique_ptr<Project> mProject;
     QUndoStack *mUndoStack;
     std::vector<UtteranceSummary> mSummaries;
+    std::map<std::int64_t, pipeline::UtteranceProgress> mProgress;
     std::map<std::int64_t, Utterance> mLoaded;
     std::int64_t mCurrent = 0;
     LabelSelection mSelection;

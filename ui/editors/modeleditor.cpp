@@ -153,7 +153,7 @@ void ModelEditor::refresh()
     }
     int annotated = 0;
     for (const UtteranceSummary &u : mDocument->utterances())
-        annotated += u.annotatedFrames;
+        annotated += mDocument->progress(u.id).annotatedFrames;
     const pipeline::ProjectModel *m = mDocument->model();
     QString status = tr("%n annotated frame(s) in the project.", nullptr, annotated);
     if (annotated < 3)

@@ -55,9 +55,10 @@ QVariant UtteranceTableModel::data(const QModelIndex &index, int role) const
     if (!index.isValid() || index.row() >= int(mDocument->utterances().size()))
         return {};
     const UtteranceSummary &u = mDocument->utterances()[std::size_t(index.row())];
+    const pipeline::UtteranceProgress p = mDocument->progress(u.id);
     if (role == IdRole)
         return QVariant::fromValue(qint64(u.id));
-    if (role == Qt::ForegroundRole && index.column() == Tracked && u.flaggedFrames > 0)
+    if (role == Qt::ForegroundRole && index.column() == Tracked && p.flaggedFrames > 0)
         return QColor(190, 40, 30);
     if (role == Qt::TextAlignmentRole && index.column() != Name && index.column() != Status)
         return int(Qt::AlignRight | Qt::AlignVCenter);
@@ -88,19 +89,19 @@ QVariant UtteranceTableModel::data(const QModelIndex &index, int role) const
     case Phones:
         return u.phoneCount;
     case Annotated:
-        return u.annotatedFrames;
+        return p.annotatedFrames;
     case Tracked:
-        if (u.trackedFrames == 0)
+        if (p.trackedFrames == 0)
             return QString();
-        return u.flaggedFrames ? tr("%1 (%2 flagged)").arg(u.trackedFrames).arg(u.flaggedFrames) : QString::number(u.trackedFrames);
+        return p.flaggedFrames ? tr("%1 (%2 flagged)").arg(p.trackedFrames).arg(p.flaggedFrames) : QString::number(p.trackedFrames);
     case Status:
         if (u.tierCount == 0)
             return tr("no labels");
         if (u.phoneCount == 0)
             return tr("no phones tier");
-        if (u.trackedFrames > 0 && u.trackedFrames >= u.frameCount)
-            return u.flaggedFrames ? tr("tracked, %n frame(s) to check", nullptr, u.flaggedFrames) : tr("tracked");
-        if (u.annotatedFrames > 0)
+        if (p.trackedFrames > 0 && p.trackedFrames >= u.frameCount)
+            return p.flaggedFrames ? tr("tracked, %n frame(s) to check", nullptr, p.flaggedFrames) : tr("tracked");
+        if (p.annotatedFrames > 0)
             return tr("annotated");
         return u.synthetic ? tr("labelled (synthetic)") : tr("labelled");
     }

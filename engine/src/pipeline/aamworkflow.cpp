@@ -1,10 +1,14 @@
 #include "dv/pipeline/aamworkflow.h"
 
 #include "dv/aam/landmarkscheme.h"
+#include "dv/aam/landmarkstore.h"
 #include "dv/aam/procrustes.h"
+#include "dv/aam/trackstore.h"
 #include "dv/core/error.h"
 #include "dv/media/video.h"
 #include "dv/sample/samplecorpus.h"
+#include "dv/store/corpusstore.h"
+#include "dv/store/modelstore.h"
 #include "dv/store/project.h"
 
 #include <opencv2/core.hpp>
@@ -45,18 +49,18 @@ std::vector<std::size_t> farthestPoints(const std::vector<std::vector<double>> &
     return picked;
 }
 
-std::vector<FrameRef> suggestFrames(const Project &project, int count, int step, const ProgressCallback &progress)
+std::vector<FrameRef> suggestFrames(Project &project, int count, int step, const ProgressCallback &progress)
 {
     std::vector<FrameRef> refs;
     std::vector<std::vector<double>> features;
-    const auto utterances = project.utterances();
+    const auto utterances = CorpusStore(project).utterances();
     for (std::size_t u = 0; u < utterances.size(); ++u) {
         const UtteranceSummary &s = utterances[u];
         reportProgress(progress, double(u) / double(std::max<std::size_t>(1, utterances.size())), s.name);
         if (s.videoPath.empty())
             continue;
         std::set<std::int64_t> annotated;
-        for (const LandmarkAnnotation &a : project.landmarks(s.id))
+        for (const LandmarkAnnotation &a : LandmarkStore(project).landmarks(s.id))
             annotated.insert(a.frame);
         VideoReader video(s.videoPath);
         for (std::int64_t k = 0; k < video.info().frameCount; k += std::max(1, step)) {
@@ -105,7 +109,7 @@ int annotateFromGroundTruth(Project &project, int count, const ProgressCallback 
     };
     std::vector<Candidate> candidates;
     std::vector<std::vector<double>> features;
-    const auto utterances = project.utterances();
+    const auto utterances = CorpusStore(project).utterances();
     Shape2d reference;
     for (std::size_t u = 0; u < utterances.size(); ++u) {
         const UtteranceSummary &s = utterances[u];
@@ -138,7 +142,7 @@ int annotateFromGroundTruth(Project &project, int count, const ProgressCallback 
         byUtterance[candidates[i].utterance].push_back(
             {candidates[i].frame, LandmarkScheme::lipsAndJaw34().name(), candidates[i].shape, "ground truth"});
     for (const auto &[utterance, annotations] : byUtterance)
-        project.setLandmarks(utterance, annotations);
+        LandmarkStore(project).setLandmarks(utterance, annotations);
     reportProgress(progress, 1.0, "done");
     return int(picked.size());
 }
@@ -147,16 +151,16 @@ ProjectModel buildProjectModel(Project &project, const AamBuildOptions &options,
 {
     const LandmarkScheme &scheme = LandmarkScheme::lipsAndJaw34();
     std::vector<TrainingFrame> frames;
-    const auto utterances = project.utterances();
+    const auto utterances = CorpusStore(project).utterances();
     for (const UtteranceSummary &s : utterances) {
-        const auto annotations = project.landmarks(s.id);
+        const auto annotations = LandmarkStore(project).landmarks(s.id);
         if (annotations.empty())
             continue;
         if (s.videoPath.empty())
             throw Error(s.name + " has landmark annotations but no video");
         VideoReader video(s.videoPath);
         for (const LandmarkAnnotation &a : annotations) {
-            reportProgress(progress, 0.2 * double(frames.size()) / double(std::max(1, project.landmarkCount())),
+            reportProgress(progress, 0.2 * double(frames.size()) / double(std::max(1, LandmarkStore(project).count())),
                            "reading annotated frames");
             if (a.scheme != scheme.name())
                 throw Error(s.name + ", frame " + std::to_string(a.frame) + ": landmarks of the scheme " + a.scheme +
@@ -178,29 +182,29 @@ ProjectModel buildProjectModel(Project &project, const AamBuildOptions &options,
     stored.scheme = scheme.name();
     stored.settings = options.describe();
     stored.summary = pm.model.summary();
-    pm.id = project.addModel(stored, pm.model.serialize());
+    pm.id = ModelStore(project).addModel(stored, pm.model.serialize());
     reportProgress(progress, 1.0, "done");
     return pm;
 }
 
-std::optional<ProjectModel> loadNewestModel(const Project &project)
+std::optional<ProjectModel> loadNewestModel(Project &project)
 {
-    const auto stored = project.newestModel("aam");
+    const auto stored = ModelStore(project).newestModel("aam");
     if (!stored)
         return std::nullopt;
-    return ProjectModel{stored->id, AamModel::deserialize(project.modelData(stored->id))};
+    return ProjectModel{stored->id, AamModel::deserialize(ModelStore(project).modelData(stored->id))};
 }
 
 TrackSummary trackProject(Project &project, const ProjectModel &model, const std::vector<std::int64_t> &which,
                           const TrackOptions &options, const ProgressCallback &progress)
 {
-    const auto utterances = project.utterances();
+    const auto utterances = CorpusStore(project).utterances();
     // Where to start utterances that have no annotation of their own: the annotation
     // nearest the mean mouth (the camera set-up is the same across a corpus).
     Shape2d fallback;
     double best = 1e300;
     for (const UtteranceSummary &s : utterances) {
-        for (const LandmarkAnnotation &a : project.landmarks(s.id)) {
+        for (const LandmarkAnnotation &a : LandmarkStore(project).landmarks(s.id)) {
             Similarity pose;
             const auto p = model.model.shapeParams(a.points, &pose);
             double d = 0;
@@ -223,7 +227,7 @@ TrackSummary trackProject(Project &project, const ProjectModel &model, const std
             continue;
         TrackInput in;
         in.video = s.videoPath;
-        for (const LandmarkAnnotation &a : project.landmarks(s.id))
+        for (const LandmarkAnnotation &a : LandmarkStore(project).landmarks(s.id))
             in.annotations[a.frame] = a.points;
         in.fallbackStart = fallback;
         inputs.push_back(std::move(in));
@@ -239,7 +243,7 @@ TrackSummary trackProject(Project &project, const ProjectModel &model, const std
             const TrackedFrame &f = tracks[i][k];
             frames.push_back({std::int64_t(k), f.shape, f.c, f.residual, f.flagged, f.reinitialised, f.annotated});
         }
-        project.setTrack(ids[i], model.id, frames);
+        TrackStore(project).setTrack(ids[i], model.id, frames);
     }
     return summary;
 }
@@ -255,21 +259,21 @@ std::string TrackAccuracy::briefReport() const
     return buf;
 }
 
-std::optional<TrackAccuracy> trackAccuracy(const Project &project, const std::vector<std::int64_t> &which, double failure)
+std::optional<TrackAccuracy> trackAccuracy(Project &project, const std::vector<std::int64_t> &which, double failure)
 {
-    const auto model = project.newestModel("aam");
+    const auto model = ModelStore(project).newestModel("aam");
     if (!model)
         return std::nullopt;
     TrackAccuracy a;
     a.failure = failure;
     std::vector<double> errors;
-    for (const UtteranceSummary &s : project.utterances()) {
+    for (const UtteranceSummary &s : CorpusStore(project).utterances()) {
         if (!which.empty() && std::find(which.begin(), which.end(), s.id) == which.end())
             continue;
         const auto truthFile = s.videoPath.empty() ? std::nullopt : groundTruthFor(s.videoPath);
         if (!truthFile)
             continue;
-        const auto track = project.track(s.id, model->id);
+        const auto track = TrackStore(project).track(s.id, model->id);
         if (track.empty())
             continue;
         const auto truth = sample::readLandmarksCsv(*truthFile);

@@ -2,11 +2,12 @@
 
 #include "dv/core/error.h"
 #include "dv/io/segmentlabels.h"
+#include "dv/io/textcodec.h"
 #include "dv/io/textgrid.h"
 #include "dv/media/audio.h"
 #include "dv/media/video.h"
+#include "dv/store/corpusstore.h"
 #include "dv/store/project.h"
-#include "dv/io/textcodec.h"
 
 #include <algorithm>
 #include <cctype>
@@ -288,12 +289,13 @@ ImportSummary importSources(Project &project, const std::vector<ImportSource> &s
     std::string why;
     if (!options.isValid(&why))
         throw Error(why);
+    CorpusStore corpus(project);
     const double n = double(std::max<std::size_t>(1, sources.size()));
     try {
         for (std::size_t i = 0; i < sources.size(); ++i) {
             const ImportSource &s = sources[i];
             reportProgress(progress, double(i) / n, s.name);
-            const auto existing = project.findUtterance(s.name);
+            const auto existing = corpus.findUtterance(s.name);
             if (existing && !options.replaceExisting) {
                 ++summary.skipped;
                 summary.messages.push_back(s.name + ": already in the project; skipped");
@@ -302,10 +304,10 @@ ImportSummary importSources(Project &project, const std::vector<ImportSource> &s
             try {
                 Utterance u = prepareUtterance(s, options, &summary.messages);
                 if (existing) {
-                    project.replaceUtterance(*existing, u);
+                    corpus.replaceUtterance(*existing, u);
                     ++summary.replaced;
                 } else {
-                    project.addUtterance(u);
+                    corpus.addUtterance(u);
                     ++summary.imported;
                 }
             } catch (const Error &e) {

@@ -1,5 +1,5 @@
 #pragma once
-// The project file's schema and its migrations.
+// The project file's own schema (settings and the module registry) and its migrations.
 //
 // The schema version lives in PRAGMA user_version; PRAGMA application_id marks the file as
 // a DV Studio project. Migration i takes the schema from version i to i+1 and runs inside

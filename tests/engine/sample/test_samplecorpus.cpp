@@ -6,6 +6,7 @@
 #include "dv/io/textgrid.h"
 #include "dv/media/video.h"
 #include "dv/sample/samplecorpus.h"
+#include "dv/store/corpusstore.h"
 #include "dv/store/importer.h"
 #include "dv/store/project.h"
 #include "testutil.h"
@@ -344,7 +345,7 @@ TEST(SampleCorpus, ImportsAsASyntheticProjectWithItsGroundTruth)
     const auto imported = dv::importSources(*project, dv::planFolderImport(o.outDir).sources, io);
     ASSERT_EQ(imported.imported, 3) << imported.briefReport();
     std::int64_t frames = 0;
-    for (const auto &u : project->utterances()) {
+    for (const auto &u : dv::CorpusStore(*project).utterances()) {
         EXPECT_TRUE(u.synthetic);
         EXPECT_EQ(u.fps, dv::TimeBase(30000, 1001));
         EXPECT_GT(u.phoneCount, 10);
@@ -353,13 +354,13 @@ TEST(SampleCorpus, ImportsAsASyntheticProjectWithItsGroundTruth)
         const auto landmarks = readLandmarksCsv(o.outDir / (u.name + ".landmarks.csv"));
         EXPECT_EQ(std::int64_t(landmarks.size()), u.frameCount) << u.name;
         frames += u.frameCount;
-        const dv::Utterance full = project->loadUtterance(u.id);
+        const dv::Utterance full = dv::CorpusStore(*project).loadUtterance(u.id);
         EXPECT_GE(full.tiers.wordsTier(), 0);
         EXPECT_GE(full.tiers.phonesTier(), 0);
         EXPECT_NEAR(full.tiers.xmax, full.duration, 0.05);
     }
     EXPECT_EQ(frames, summary.frames);
-    EXPECT_EQ(project->summary().synthetic, 3);
+    EXPECT_EQ(dv::CorpusStore(*project).summary().synthetic, 3);
 }
 
 TEST(SampleCorpus, FestivalSpeaksWithAudioOrTheGeneratorSaysWhyNot)

@@ -1,4 +1,5 @@
 #include "dv/core/error.h"
+#include "dv/store/corpusstore.h"
 #include "dv/store/importer.h"
 #include "dv/store/project.h"
 #include "testutil.h"
@@ -53,9 +54,9 @@ TEST(Importer, GridClipsImportWithTheirOwnFrameRate)
     EXPECT_EQ(summary.failed, 0);
     EXPECT_TRUE(contains(summary.messages, "bbaf2n: no label file")) << "a video without labels is reported";
 
-    const auto id = p->findUtterance("swwp2s");
+    const auto id = dv::CorpusStore(*p).findUtterance("swwp2s");
     ASSERT_TRUE(id);
-    const dv::Utterance u = p->loadUtterance(*id);
+    const dv::Utterance u = dv::CorpusStore(*p).loadUtterance(*id);
     EXPECT_EQ(u.fps, dv::TimeBase(25, 1)) << "GRID is 25 fps, not 29.97";
     EXPECT_EQ(u.frameCount, 75);
     EXPECT_DOUBLE_EQ(u.duration, 3.0);
@@ -66,7 +67,7 @@ TEST(Importer, GridClipsImportWithTheirOwnFrameRate)
     EXPECT_EQ(u.tiers.wordsTier(), 0);
     EXPECT_EQ(u.tiers.tiers[0].labels(),
               (std::vector<std::string>{"sil", "set", "white", "with", "p", "two", "soon", "sil"}));
-    const auto info = p->summary();
+    const auto info = dv::CorpusStore(*p).summary();
     EXPECT_EQ(info.totalFrames, 150);
     EXPECT_EQ(info.frameRates, (std::vector<std::string>{"25 fps"}));
 }
@@ -84,11 +85,11 @@ TEST(Importer, MontrealAlignerOutputWithItsTranscript)
     auto p = Project::create(dir / "mfa.dvproj");
     const auto summary = dv::importSources(*p, plan.sources, {});
     ASSERT_EQ(summary.imported, 1) << summary.briefReport();
-    const auto u = p->loadUtterance(*p->findUtterance("acoustic_corpus"));
+    const auto u = dv::CorpusStore(*p).loadUtterance(*dv::CorpusStore(*p).findUtterance("acoustic_corpus"));
     EXPECT_TRUE(u.transcript.starts_with("this is the acoustic corpus i'm talking pretty fast"));
     EXPECT_DOUBLE_EQ(u.duration, 26.72325);
     EXPECT_EQ(u.fps, dv::TimeBase::ntsc()) << "labels without video get the paper's 29.97 fps";
-    const auto s = p->utteranceSummary(u.id);
+    const auto s = dv::CorpusStore(*p).utteranceSummary(u.id);
     ASSERT_TRUE(s);
     EXPECT_GT(s->phoneCount, 150);
     EXPECT_GT(s->wordCount, 50);
@@ -105,7 +106,7 @@ TEST(Importer, TimitPhnAndWrdMakeOneUtterance)
     ASSERT_EQ(plan.sources.size(), 1u);
     auto p = Project::create(dir / "timit.dvproj");
     ASSERT_EQ(dv::importSources(*p, plan.sources, {}).imported, 1);
-    const auto u = p->loadUtterance(*p->findUtterance("sa1"));
+    const auto u = dv::CorpusStore(*p).loadUtterance(*dv::CorpusStore(*p).findUtterance("sa1"));
     ASSERT_EQ(u.tiers.tiers.size(), 2u);
     EXPECT_EQ(u.tiers.phonesTier(), 0);
     EXPECT_EQ(u.tiers.wordsTier(), 1);
@@ -126,7 +127,7 @@ TEST(Importer, MasterLabelFileEntriesFindTheirUtterances)
     EXPECT_TRUE(contains(plan.warnings, "zzz.lab")) << "an entry that matches nothing is reported";
     auto p = Project::create(dir / "m.dvproj");
     dv::importSources(*p, plan.sources, {});
-    const auto u = p->loadUtterance(*p->findUtterance("a"));
+    const auto u = dv::CorpusStore(*p).loadUtterance(*dv::CorpusStore(*p).findUtterance("a"));
     ASSERT_EQ(u.tiers.tiers.size(), 2u);
     EXPECT_EQ(u.tiers.tiers[1].labels(), (std::vector<std::string>{"hh", "ow"}));
 }
@@ -143,8 +144,8 @@ TEST(Importer, ReimportSkipsOrReplaces)
     dv::ImportOptions replace;
     replace.replaceExisting = true;
     EXPECT_EQ(dv::importSources(*p, plan.sources, replace).replaced, 1);
-    EXPECT_EQ(p->loadUtterance(*p->findUtterance("x")).tiers.tiers[0].intervals[1].label, "iy");
-    EXPECT_EQ(p->utterances().size(), 1u);
+    EXPECT_EQ(dv::CorpusStore(*p).loadUtterance(*dv::CorpusStore(*p).findUtterance("x")).tiers.tiers[0].intervals[1].label, "iy");
+    EXPECT_EQ(dv::CorpusStore(*p).utterances().size(), 1u);
 }
 
 TEST(Importer, BadInputIsNamedAndDoesNotStopTheBatch)

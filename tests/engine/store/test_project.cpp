@@ -1,5 +1,10 @@
+#include "dv/aam/landmarkstore.h"
+#include "dv/aam/trackstore.h"
 #include "dv/core/error.h"
+#include "dv/store/corpusstore.h"
+#include "dv/store/database.h"
 #include "dv/store/importer.h"
+#include "dv/store/modelstore.h"
 #include "dv/store/project.h"
 #include "testutil.h"
 
@@ -10,6 +15,7 @@
 #include <csignal>
 #include <cstdio>
 #include <fstream>
+#include <map>
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -64,19 +70,19 @@ TEST(Project, CreateStoreAndReopen)
         Utterance u = makeUtterance("s1");
         u.videoPath = (dir / "media" / "s1.mp4").string();
         u.transcript = "a word";
-        id = p->addUtterance(u);
+        id = dv::CorpusStore(*p).addUtterance(u);
         p->setSetting("aam.size", "64");
     }
     auto p = Project::open(path, OpenMode::ReadOnly);
     EXPECT_TRUE(p->isReadOnly());
-    const Utterance back = p->loadUtterance(id);
+    const Utterance back = dv::CorpusStore(*p).loadUtterance(id);
     EXPECT_EQ(back.name, "s1");
     EXPECT_EQ(back.fps, dv::TimeBase(25, 1));
     EXPECT_EQ(back.videoPath, (dir / "media" / "s1.mp4").string());
     EXPECT_EQ(back.transcript, "a word");
     EXPECT_EQ(back.tiers, makeUtterance("s1").tiers);
     EXPECT_EQ(p->setting("aam.size"), "64");
-    const auto list = p->utterances();
+    const auto list = dv::CorpusStore(*p).utterances();
     ASSERT_EQ(list.size(), 1u);
     EXPECT_EQ(list[0].phoneCount, 19) << "silence does not count";
     EXPECT_EQ(list[0].wordCount, 1);
@@ -90,7 +96,7 @@ TEST(Project, StoresMediaPathsRelativeToItself)
     auto p = Project::create(dir / "p.dvproj");
     Utterance u = makeUtterance("s1");
     u.videoPath = (dir / "video" / "s1.mpg").string();
-    p->addUtterance(u);
+    dv::CorpusStore(*p).addUtterance(u);
     p.reset();
 
     sqlite3 *db = nullptr;
@@ -106,28 +112,28 @@ TEST(Project, StoresMediaPathsRelativeToItself)
     dvtest::TempDir other;
     std::filesystem::rename(dir / "p.dvproj", other / "p.dvproj");
     auto moved = Project::open(other / "p.dvproj", OpenMode::ReadOnly);
-    EXPECT_EQ(moved->utterances()[0].videoPath, (other / "video" / "s1.mpg").string());
+    EXPECT_EQ(dv::CorpusStore(*moved).utterances()[0].videoPath, (other / "video" / "s1.mpg").string());
 }
 
 TEST(Project, TierEditsAreStored)
 {
     dvtest::TempDir dir;
     auto p = Project::create(dir / "p.dvproj");
-    const auto id = p->addUtterance(makeUtterance("s1"));
-    Utterance u = p->loadUtterance(id);
+    const auto id = dv::CorpusStore(*p).addUtterance(makeUtterance("s1"));
+    Utterance u = dv::CorpusStore(*p).loadUtterance(id);
     Tier &phones = u.tiers.tiers[1];
     ASSERT_TRUE(phones.moveBoundary(3, 0.333));
-    p->setTier(id, 1, phones);
-    EXPECT_EQ(p->loadUtterance(id).tiers.tiers[1].boundaryTime(3), 0.333);
-    EXPECT_EQ(p->loadUtterance(id).tiers.tiers[0], u.tiers.tiers[0]);
+    dv::CorpusStore(*p).setTier(id, 1, phones);
+    EXPECT_EQ(dv::CorpusStore(*p).loadUtterance(id).tiers.tiers[1].boundaryTime(3), 0.333);
+    EXPECT_EQ(dv::CorpusStore(*p).loadUtterance(id).tiers.tiers[0], u.tiers.tiers[0]);
 }
 
 TEST(Project, RefusesDuplicatesBadFilesAndNewerFormats)
 {
     dvtest::TempDir dir;
     auto p = Project::create(dir / "p.dvproj");
-    p->addUtterance(makeUtterance("s1"));
-    EXPECT_NE(messageOf([&] { p->addUtterance(makeUtterance("s1")); }).find("already holds an utterance named \"s1\""),
+    dv::CorpusStore(*p).addUtterance(makeUtterance("s1"));
+    EXPECT_NE(messageOf([&] { dv::CorpusStore(*p).addUtterance(makeUtterance("s1")); }).find("already holds an utterance named \"s1\""),
               std::string::npos);
     EXPECT_NE(messageOf([&] { Project::create(dir / "p.dvproj"); }).find("already exists"), std::string::npos);
     EXPECT_NE(messageOf([&] { Project::open(dir / "missing.dvproj"); }).find("no such project file"),
@@ -194,7 +200,7 @@ TEST(Project, SecondWriterIsRefused)
     EXPECT_NE(msg.find("read-only"), std::string::npos) << "says what to do: " << msg;
     // Reading is still allowed while the other process writes.
     auto reader = Project::open(path, OpenMode::ReadOnly);
-    EXPECT_EQ(reader->utterances().size(), 0u);
+    EXPECT_EQ(dv::CorpusStore(*reader).utterances().size(), 0u);
 
     (void)!write(release[1], &c, 1);
     int status = 0;
@@ -266,12 +272,12 @@ TEST(Project, SigkillDuringBatchImportKeepsEveryCommittedUtterance)
 
     auto p = Project::open(path);
     EXPECT_EQ(p->integrityCheck(), "ok");
-    const auto list = p->utterances();
+    const auto list = dv::CorpusStore(*p).utterances();
     // Progress for utterance i is reported after i utterances committed.
     EXPECT_GE(list.size(), 119u);
     EXPECT_LT(list.size(), 400u);
     for (const auto &s : list) {
-        const Utterance u = p->loadUtterance(s.id);
+        const Utterance u = dv::CorpusStore(*p).loadUtterance(s.id);
         ASSERT_EQ(u.tiers.tiers.size(), 1u) << s.name << ": an utterance without its tiers";
         EXPECT_EQ(u.tiers.tiers[0].intervals.size(), 4u) << s.name;
         EXPECT_EQ(s.phoneCount, 2) << s.name;
@@ -281,7 +287,7 @@ TEST(Project, SigkillDuringBatchImportKeepsEveryCommittedUtterance)
     const auto summary = dv::importSources(*p, plan.sources, {});
     EXPECT_EQ(summary.skipped, int(list.size()));
     EXPECT_EQ(summary.imported, 400 - int(list.size()));
-    EXPECT_EQ(p->utterances().size(), 400u);
+    EXPECT_EQ(dv::CorpusStore(*p).utterances().size(), 400u);
 }
 
 TEST(Project, MigratesAVersionOneProjectAndKeepsItsData)
@@ -320,56 +326,248 @@ PRAGMA user_version = 1;
     EXPECT_NE(messageOf([&] { Project::open(path, OpenMode::ReadOnly); }).find("open it for writing once"), std::string::npos);
     auto p = Project::open(path);
     EXPECT_EQ(p->schemaVersion(), Project::currentSchemaVersion());
-    const auto id = p->findUtterance("old");
+    const auto id = dv::CorpusStore(*p).findUtterance("old");
     ASSERT_TRUE(id);
-    EXPECT_EQ(p->loadUtterance(*id).tiers.tiers[0].labels(), (std::vector<std::string>{"sil", "aa"}));
+    EXPECT_EQ(dv::CorpusStore(*p).loadUtterance(*id).tiers.tiers[0].labels(), (std::vector<std::string>{"sil", "aa"}));
     // The new tables work.
-    p->setLandmarks(*id, {3, "lips-and-jaw-34", {{1, 2}, {3, 4}}, "manual"});
-    EXPECT_EQ(p->landmarks(*id).size(), 1u);
+    dv::LandmarkStore(*p).setLandmarks(*id, {3, "two-points", {{1, 2}, {3, 4}}, "manual"});
+    EXPECT_EQ(dv::LandmarkStore(*p).landmarks(*id).size(), 1u);
     EXPECT_EQ(p->integrityCheck(), "ok");
+    EXPECT_EQ(p->modules().at("corpus"), 1);
+    EXPECT_EQ(p->modules().at("landmarks"), 1);
 }
 
 TEST(Project, LandmarksModelsAndTracksRoundTrip)
 {
     dvtest::TempDir dir;
     auto p = Project::create(dir / "p.dvproj");
-    const auto id = p->addUtterance(makeUtterance("s1"));
+    const auto id = dv::CorpusStore(*p).addUtterance(makeUtterance("s1"));
     dv::Shape2d shape;
     for (int i = 0; i < 34; ++i)
         shape.push_back({10.25 + i, 20.125 - 0.5 * i});
-    p->setLandmarks(id, {{5, "lips-and-jaw-34", shape, "manual"}, {9, "lips-and-jaw-34", shape, "ground truth"}});
+    dv::LandmarkStore(*p).setLandmarks(id, {{5, "lips-and-jaw-34", shape, "manual"}, {9, "lips-and-jaw-34", shape, "ground truth"}});
     shape[3].x = 99.5;
-    p->setLandmarks(id, {5, "lips-and-jaw-34", shape, "manual"}); // replaces frame 5
-    auto all = p->landmarks(id);
+    dv::LandmarkStore(*p).setLandmarks(id, {5, "lips-and-jaw-34", shape, "manual"}); // replaces frame 5
+    auto all = dv::LandmarkStore(*p).landmarks(id);
     ASSERT_EQ(all.size(), 2u);
     EXPECT_EQ(all[0].frame, 5);
     EXPECT_EQ(all[0].points, shape) << "points are stored bit for bit";
     EXPECT_EQ(all[1].source, "ground truth");
-    p->removeLandmarks(id, 9);
-    EXPECT_EQ(p->landmarks(id).size(), 1u);
-    EXPECT_EQ(p->utteranceSummary(id)->annotatedFrames, 1);
+    dv::LandmarkStore(*p).removeLandmarks(id, 9);
+    EXPECT_EQ(dv::LandmarkStore(*p).landmarks(id).size(), 1u);
+    EXPECT_EQ(dv::LandmarkStore(*p).countsByUtterance(), (std::map<std::int64_t, int>{{id, 1}}));
 
     dv::StoredModel m;
     m.name = "test";
     m.kind = "aam";
     m.scheme = "lips-and-jaw-34";
     const std::string blob("\x01\x02\x00\x03 binary", 10);
-    const auto mid = p->addModel(m, blob);
-    EXPECT_EQ(p->modelData(mid), blob);
-    EXPECT_EQ(p->newestModel("aam")->id, mid);
+    const auto mid = dv::ModelStore(*p).addModel(m, blob);
+    EXPECT_EQ(dv::ModelStore(*p).modelData(mid), blob);
+    EXPECT_EQ(dv::ModelStore(*p).newestModel("aam")->id, mid);
     std::vector<dv::StoredTrackFrame> track;
     for (int k = 0; k < 20; ++k)
         track.push_back({k, shape, {0.5 * k, -1.0}, 0.1 * k, k == 7, k == 7, k == 5});
-    p->setTrack(id, mid, track);
-    const auto back = p->track(id, mid);
+    dv::TrackStore(*p).setTrack(id, mid, track);
+    const auto back = dv::TrackStore(*p).track(id, mid);
     ASSERT_EQ(back.size(), 20u);
     EXPECT_EQ(back[7].flagged, true);
     EXPECT_EQ(back[5].annotated, true);
     EXPECT_EQ(back[19].params, (std::vector<double>{9.5, -1.0}));
-    const auto summary = p->utteranceSummary(id);
-    EXPECT_EQ(summary->trackedFrames, 20);
-    EXPECT_EQ(summary->flaggedFrames, 1);
+    const auto counts = dv::TrackStore(*p).countsByUtterance(mid);
+    ASSERT_EQ(counts.size(), 1u);
+    EXPECT_EQ(counts.at(id).tracked, 20);
+    EXPECT_EQ(counts.at(id).flagged, 1);
     // Removing the model removes its tracks.
-    p->removeModel(mid);
-    EXPECT_TRUE(p->track(id, mid).empty());
+    dv::ModelStore(*p).removeModel(mid);
+    EXPECT_TRUE(dv::TrackStore(*p).track(id, mid).empty());
+}
+
+namespace {
+
+// A project as DV Studio 0.2 (format 2, December 2026) wrote it: every table in one
+// schema, with an annotated, modelled and tracked utterance.
+void writeVersionTwoProject(const std::filesystem::path &path)
+{
+    sqlite3 *db = nullptr;
+    ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
+    const char *v2 = R"sql(
+PRAGMA journal_mode = WAL;
+CREATE TABLE settings (key TEXT PRIMARY KEY, value TEXT NOT NULL);
+CREATE TABLE utterances (id INTEGER PRIMARY KEY, name TEXT NOT NULL UNIQUE, video_path TEXT NOT NULL DEFAULT '',
+  audio_path TEXT NOT NULL DEFAULT '', label_path TEXT NOT NULL DEFAULT '', fps_num INTEGER NOT NULL CHECK (fps_num > 0),
+  fps_den INTEGER NOT NULL CHECK (fps_den > 0), frame_count INTEGER NOT NULL DEFAULT 0, duration REAL NOT NULL DEFAULT 0,
+  width INTEGER NOT NULL DEFAULT 0, height INTEGER NOT NULL DEFAULT 0, transcript TEXT NOT NULL DEFAULT '',
+  synthetic INTEGER NOT NULL DEFAULT 0, imported_at TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%SZ', 'now')));
+CREATE TABLE tiers (id INTEGER PRIMARY KEY, utterance_id INTEGER NOT NULL REFERENCES utterances(id) ON DELETE CASCADE,
+  position INTEGER NOT NULL, name TEXT NOT NULL, kind INTEGER NOT NULL CHECK (kind IN (0, 1)), xmin REAL NOT NULL,
+  xmax REAL NOT NULL, UNIQUE (utterance_id, position));
+CREATE TABLE intervals (tier_id INTEGER NOT NULL REFERENCES tiers(id) ON DELETE CASCADE, idx INTEGER NOT NULL,
+  start REAL NOT NULL, "end" REAL NOT NULL, label TEXT NOT NULL, PRIMARY KEY (tier_id, idx)) WITHOUT ROWID;
+CREATE TABLE points (tier_id INTEGER NOT NULL REFERENCES tiers(id) ON DELETE CASCADE, idx INTEGER NOT NULL,
+  time REAL NOT NULL, mark TEXT NOT NULL, PRIMARY KEY (tier_id, idx)) WITHOUT ROWID;
+CREATE INDEX tiers_by_utterance ON tiers(utterance_id);
+CREATE TABLE landmarks (
+    utterance_id INTEGER NOT NULL REFERENCES utterances(id) ON DELETE CASCADE,
+    frame        INTEGER NOT NULL,
+    scheme       TEXT NOT NULL,
+    points       BLOB NOT NULL,           -- little-endian float64 x, y pairs, image pixels
+    source       TEXT NOT NULL,           -- manual, ground truth, fitted, imported
+    modified     TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%SZ', 'now')),
+    PRIMARY KEY (utterance_id, frame)
+) WITHOUT ROWID;
+CREATE TABLE models (
+    id       INTEGER PRIMARY KEY,
+    name     TEXT NOT NULL,
+    kind     TEXT NOT NULL,               -- aam
+    scheme   TEXT NOT NULL,
+    settings TEXT NOT NULL,
+    summary  TEXT NOT NULL,
+    data     BLOB NOT NULL,
+    created  TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%SZ', 'now'))
+);
+CREATE TABLE tracks (
+    utterance_id INTEGER NOT NULL REFERENCES utterances(id) ON DELETE CASCADE,
+    model_id     INTEGER NOT NULL REFERENCES models(id) ON DELETE CASCADE,
+    frame        INTEGER NOT NULL,
+    points       BLOB NOT NULL,           -- float64 x, y pairs
+    params       BLOB NOT NULL,           -- float64 c
+    residual     REAL NOT NULL,
+    flags        INTEGER NOT NULL,        -- 1 flagged, 2 re-initialised, 4 annotated
+    PRIMARY KEY (utterance_id, model_id, frame)
+) WITHOUT ROWID;
+INSERT INTO utterances(name, fps_num, fps_den, frame_count, duration) VALUES ('old', 30000, 1001, 60, 2.0);
+INSERT INTO tiers(utterance_id, position, name, kind, xmin, xmax) VALUES (1, 0, 'phones', 0, 0, 2);
+INSERT INTO intervals VALUES (1, 0, 0, 1, 'sil'), (1, 1, 1, 2, 'aa');
+INSERT INTO landmarks(utterance_id, frame, scheme, points, source)
+  VALUES (1, 7, 'two-points', X'000000000000F03F000000000000004000000000000008400000000000001040', 'manual');
+INSERT INTO models(name, kind, scheme, settings, summary, data) VALUES ('m', 'aam', 'two-points', '', '', X'0102');
+INSERT INTO tracks VALUES (1, 1, 0, X'000000000000F03F000000000000004000000000000008400000000000001040',
+  X'000000000000E03F', 0.25, 1);
+PRAGMA application_id = 1146508112;
+PRAGMA user_version = 2;
+)sql";
+    char *err = nullptr;
+    ASSERT_EQ(sqlite3_exec(db, v2, nullptr, nullptr, &err), SQLITE_OK) << (err ? err : "");
+    sqlite3_close(db);
+}
+
+} // namespace
+
+TEST(Project, MigratesAVersionTwoProjectIntoModuleStores)
+{
+    dvtest::TempDir dir;
+    const auto path = dir / "v2.dvproj";
+    writeVersionTwoProject(path);
+    EXPECT_NE(messageOf([&] { Project::open(path, OpenMode::ReadOnly); }).find("open it for writing once"), std::string::npos);
+    {
+        auto p = Project::open(path);
+        EXPECT_EQ(p->schemaVersion(), 3);
+        EXPECT_EQ(p->modules(), (std::map<std::string, int>{{"corpus", 1}, {"landmarks", 1}, {"models", 1}, {"tracks", 1}}));
+    }
+    // Every module's data reads back through its store, also read-only once migrated.
+    auto p = Project::open(path, OpenMode::ReadOnly);
+    const auto id = dv::CorpusStore(*p).findUtterance("old");
+    ASSERT_TRUE(id);
+    EXPECT_EQ(dv::CorpusStore(*p).loadUtterance(*id).fps, dv::TimeBase(30000, 1001));
+    const auto marks = dv::LandmarkStore(*p).landmarks(*id);
+    ASSERT_EQ(marks.size(), 1u);
+    EXPECT_EQ(marks[0].frame, 7);
+    EXPECT_EQ(marks[0].points, (dv::Shape2d{{1, 2}, {3, 4}}));
+    const auto model = dv::ModelStore(*p).newestModel("aam");
+    ASSERT_TRUE(model);
+    EXPECT_EQ(dv::ModelStore(*p).modelData(model->id), std::string("\x01\x02", 2));
+    const auto track = dv::TrackStore(*p).track(*id, model->id);
+    ASSERT_EQ(track.size(), 1u);
+    EXPECT_EQ(track[0].params, (std::vector<double>{0.5}));
+    EXPECT_TRUE(track[0].flagged);
+    EXPECT_EQ(p->integrityCheck(), "ok");
+}
+
+TEST(Project, ModulesMigrateOnTheirOwnAndRefuseNewerFormats)
+{
+    dvtest::TempDir dir;
+    const auto path = dir / "p.dvproj";
+    const dv::store::ModuleSchema v1{"gadgets", {"CREATE TABLE gadgets (id INTEGER PRIMARY KEY, name TEXT NOT NULL);"}, {}};
+    const dv::store::ModuleSchema v2{"gadgets",
+                                     {"CREATE TABLE gadgets (id INTEGER PRIMARY KEY, name TEXT NOT NULL);",
+                                      "ALTER TABLE gadgets ADD COLUMN size REAL NOT NULL DEFAULT 1;"},
+                                     {}};
+    {
+        auto p = Project::create(path);
+        EXPECT_FALSE(p->hasModule("gadgets"));
+        p->ensureSchema(v1);
+        p->database().exec("INSERT INTO gadgets(name) VALUES ('a')");
+    }
+    {
+        // Read-only: an older module is refused; a module the file lacks reads as absent.
+        auto r = Project::open(path, OpenMode::ReadOnly);
+        EXPECT_NE(messageOf([&] { r->ensureSchema(v2); }).find("older gadgets format 1"), std::string::npos);
+        EXPECT_NO_THROW(dv::LandmarkStore(*r));
+        EXPECT_TRUE(dv::LandmarkStore(*r).landmarks(1).empty());
+        EXPECT_FALSE(r->hasModule("landmarks"));
+    }
+    {
+        auto p = Project::open(path);
+        p->ensureSchema(v2);
+        EXPECT_EQ(p->modules().at("gadgets"), 2);
+        EXPECT_EQ(p->database().queryInteger("SELECT size FROM gadgets WHERE name = 'a'"), 1);
+    }
+    auto p = Project::open(path);
+    EXPECT_NE(messageOf([&] { p->ensureSchema(v1); }).find("newer DV Studio (its gadgets format is 2"),
+              std::string::npos);
+}
+
+TEST(Project, TierEditsWriteOnlyTheRowsThatChanged)
+{
+    dvtest::TempDir dir;
+    auto p = Project::create(dir / "p.dvproj");
+    dv::CorpusStore corpus(*p);
+    const auto id = corpus.addUtterance(makeUtterance("s1", 200));
+    Tier phones = corpus.loadUtterance(id).tiers.tiers[1];
+    sqlite3 *db = p->database().handle();
+    auto rowsWritten = [&](const Tier &t) {
+        const int before = sqlite3_total_changes(db);
+        corpus.setTier(id, 1, t);
+        return sqlite3_total_changes(db) - before;
+    };
+    // A dragged boundary changes two intervals; a rename one.
+    phones.intervals[50].end = phones.intervals[51].start = 5.05;
+    EXPECT_EQ(rowsWritten(phones), 2);
+    phones.intervals[120].label = "iy";
+    EXPECT_EQ(rowsWritten(phones), 1);
+    EXPECT_EQ(rowsWritten(phones), 0);
+    // A boundary added near the end renumbers only what follows it.
+    phones.intervals.insert(phones.intervals.begin() + 190, {19.0, 19.05, "t"});
+    phones.intervals[191].start = 19.05;
+    const int written = rowsWritten(phones);
+    EXPECT_GT(written, 0);
+    EXPECT_LE(written, 2 * 11) << "deleted and written again from interval 190 of 201, not the whole tier";
+    EXPECT_EQ(corpus.loadUtterance(id).tiers.tiers[1], phones);
+    EXPECT_EQ(corpus.utteranceSummary(id)->phoneCount, 200);
+}
+
+TEST(Project, DamagedShapesAndTracksAreRefusedNotRead)
+{
+    dvtest::TempDir dir;
+    auto p = Project::create(dir / "p.dvproj");
+    const auto id = dv::CorpusStore(*p).addUtterance(makeUtterance("s1"));
+    dv::LandmarkStore marks(*p);
+    dv::TrackStore tracks(*p);
+    dv::ModelStore models(*p);
+    // 17 bytes: no whole number of coordinates.
+    p->database().exec("INSERT INTO landmarks(utterance_id, frame, scheme, points, source) VALUES (1, 3, 'x', "
+                       "X'0000000000000000000000000000000000', 'manual')");
+    EXPECT_NE(messageOf([&] { marks.landmarks(id); }).find("the landmarks of utterance 1, frame 3 are damaged"),
+              std::string::npos);
+    // A 34-point scheme with two points.
+    p->database().exec("UPDATE landmarks SET scheme = 'lips-and-jaw-34', points = "
+                       "X'000000000000F03F000000000000004000000000000008400000000000001040'");
+    EXPECT_NE(messageOf([&] { marks.landmarks(id, 3); }).find("4 coordinates, expected 68"), std::string::npos);
+    // A track whose frames disagree on the size of c.
+    const auto mid = models.addModel({0, "m", "aam", "x", "", "", ""}, "bytes");
+    tracks.setTrack(id, mid, {{0, {{1, 2}}, {0.5, 1.5}, 0.1, false, false, false},
+                              {1, {{1, 2}}, {0.5, 1.5}, 0.1, false, false, false}});
+    p->database().exec("UPDATE tracks SET params = X'000000000000E03F' WHERE frame = 1");
+    EXPECT_NE(messageOf([&] { tracks.track(id, mid); }).find("sizes differ"), std::string::npos);
 }

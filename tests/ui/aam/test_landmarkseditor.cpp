@@ -3,10 +3,12 @@
 // and see its status change in the corpus table. Screenshots of each.
 
 #include "document/projectdocument.h"
+#include "dv/aam/landmarkstore.h"
 #include "dv/pipeline/aamworkflow.h"
 #include "dv/plugin/pluginmanager.h"
 #include "dv/sample/samplecorpus.h"
 #include "dv/store/importer.h"
+#include "dv/store/modelstore.h"
 #include "dv/store/project.h"
 #include "editors/corpuseditor.h"
 #include "editors/landmarkseditor.h"
@@ -106,7 +108,7 @@ void test_LandmarksEditor::cleanup()
 LandmarkAnnotation test_LandmarksEditor::stored(std::int64_t frame)
 {
     auto reader = Project::open(mPath.toStdString(), OpenMode::ReadOnly);
-    const auto a = reader->landmarks(mUtterance, frame);
+    const auto a = dv::LandmarkStore(*reader).landmarks(mUtterance, frame);
     return a ? *a : LandmarkAnnotation{};
 }
 
@@ -208,7 +210,7 @@ void test_LandmarksEditor::buildModelAndTheExplorerFollowsTheSliders()
     QVERIFY2(different > 200, qPrintable(QString::number(different)));
     dvtest::screenshot(mWindow.get(), QStringLiteral("model-editor"));
     auto reader = Project::open(mPath.toStdString(), OpenMode::ReadOnly);
-    QVERIFY(reader->newestModel("aam"));
+    QVERIFY(dv::ModelStore(*reader).newestModel("aam"));
 }
 
 void test_LandmarksEditor::trackingChangesTheStatusColumn()
@@ -237,7 +239,7 @@ void test_LandmarksEditor::trackingChangesTheStatusColumn()
         if (u.id == mUtterance)
             s = &u;
     QVERIFY(s);
-    QCOMPARE(s->trackedFrames, int(s->frameCount));
+    QCOMPARE(mWindow->document()->progress(mUtterance).trackedFrames, int(s->frameCount));
     const QString tracked = table->index(row, UtteranceTableModel::Tracked).data().toString();
     QVERIFY2(tracked.startsWith(QString::number(s->frameCount)), qPrintable(tracked));
     QVERIFY(table->index(row, UtteranceTableModel::Status).data().toString() != statusBefore);

@@ -3,6 +3,7 @@
 
 #include "document/projectdocument.h"
 #include "dv/plugin/pluginmanager.h"
+#include "dv/store/corpusstore.h"
 #include "dv/store/project.h"
 #include "editors/corpuseditor.h"
 #include "editors/labellingeditor.h"
@@ -72,7 +73,7 @@ void test_CorpusEditor::doubleClickOpensTheLabellingEditor()
     QTest::mouseClick(table->viewport(), Qt::LeftButton, {}, cell.center());
     QTest::mouseDClick(table->viewport(), Qt::LeftButton, {}, cell.center());
     QCOMPARE(w.currentEditor(), static_cast<Editor *>(w.labellingEditor()));
-    QCOMPARE(w.document()->currentUtterance(), *w.document()->project().findUtterance("swwp2s"));
+    QCOMPARE(w.document()->currentUtterance(), *dv::CorpusStore(w.document()->project()).findUtterance("swwp2s"));
 }
 
 void test_CorpusEditor::aProjectThatFailsToOpenIsLeftUntouched()

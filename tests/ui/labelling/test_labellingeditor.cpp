@@ -3,6 +3,7 @@
 
 #include "document/projectdocument.h"
 #include "dv/plugin/pluginmanager.h"
+#include "dv/store/corpusstore.h"
 #include "dv/store/project.h"
 #include "editors/labellingeditor.h"
 #include "mainwindow/mainwindow.h"
@@ -55,7 +56,7 @@ void test_LabellingEditor::init()
     mWindow = std::make_unique<MainWindow>(mPlugins.get());
     mWindow->resize(1280, 860);
     QVERIFY(mWindow->openProject(mPath));
-    const auto id = mWindow->document()->project().findUtterance("swwp2s");
+    const auto id = dv::CorpusStore(mWindow->document()->project()).findUtterance("swwp2s");
     QVERIFY(id);
     mWindow->document()->setCurrentUtterance(*id);
     mWindow->showEditor(QStringLiteral("labelling"));
@@ -77,7 +78,7 @@ void test_LabellingEditor::cleanup()
 Tier test_LabellingEditor::storedTier(int index)
 {
     auto reader = Project::open(mPath.toStdString(), OpenMode::ReadOnly);
-    const Utterance u = reader->loadUtterance(*reader->findUtterance("swwp2s"));
+    const Utterance u = dv::CorpusStore(*reader).loadUtterance(*dv::CorpusStore(*reader).findUtterance("swwp2s"));
     return u.tiers.tiers.at(std::size_t(index));
 }
 

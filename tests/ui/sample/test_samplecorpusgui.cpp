@@ -3,6 +3,7 @@
 
 #include "document/projectdocument.h"
 #include "dv/plugin/pluginmanager.h"
+#include "dv/store/corpusstore.h"
 #include "dv/store/project.h"
 #include "editors/labellingeditor.h"
 #include "mainwindow/mainwindow.h"
@@ -60,7 +61,7 @@ void test_SampleCorpusGui::makesAndOpensASyntheticProject()
     dvtest::screenshot(&w, QStringLiteral("sample-labelling-editor"));
     // Reopening the file shows the same project.
     auto reader = Project::open(path.toStdString(), OpenMode::ReadOnly);
-    QCOMPARE(reader->summary().synthetic, 3);
+    QCOMPARE(dv::CorpusStore(*reader).summary().synthetic, 3);
 }
 
 void test_SampleCorpusGui::cancelKeepsAnEmptyProject()

@@ -47,9 +47,8 @@ struct UtteranceSummary
     int wordCount = 0; // non-silent intervals of the words tier
     int tierCount = 0;
     bool synthetic = false;
-    int annotatedFrames = 0; // frames with landmark annotations
-    int trackedFrames = 0;   // frames tracked with the newest model
-    int flaggedFrames = 0;   // of those, frames whose fit was flagged
+    // What other modules know of the utterance (annotated and tracked frames, ...) comes
+    // from their stores (aam::LandmarkStore, aam::TrackStore), not from here.
 };
 
 } // namespace dv

@@ -38,7 +38,7 @@ std::vector<std::size_t> farthestPoints(const std::vector<std::vector<double>> &
 // Suggests `count` frames to annotate, spread over the utterances and the mouth's
 // appearance: frames every `step` frames are reduced to small grey thumbnails and
 // farthest-point sampled. Frames already annotated are not suggested.
-std::vector<FrameRef> suggestFrames(const Project &project, int count, int step = 3, const ProgressCallback &progress = {});
+std::vector<FrameRef> suggestFrames(Project &project, int count, int step = 3, const ProgressCallback &progress = {});
 
 // The sample corpus's ground-truth landmarks beside `video` (<stem>.landmarks.csv), if any.
 std::optional<std::filesystem::path> groundTruthFor(const std::filesystem::path &video);
@@ -58,7 +58,7 @@ struct ProjectModel
 ProjectModel buildProjectModel(Project &project, const AamBuildOptions &options, const ProgressCallback &progress = {});
 
 // The project's newest AAM, loaded; nullopt when there is none.
-std::optional<ProjectModel> loadNewestModel(const Project &project);
+std::optional<ProjectModel> loadNewestModel(Project &project);
 
 // Tracks the given utterances (empty: every utterance with video) with the model and
 // stores the tracks.
@@ -84,7 +84,7 @@ struct TrackAccuracy
     std::string briefReport() const;
 };
 // nullopt when no tracked utterance has ground truth (a real corpus).
-std::optional<TrackAccuracy> trackAccuracy(const Project &project, const std::vector<std::int64_t> &utterances = {},
+std::optional<TrackAccuracy> trackAccuracy(Project &project, const std::vector<std::int64_t> &utterances = {},
                                            double failure = 0.05);
 
 } // namespace dv::pipeline

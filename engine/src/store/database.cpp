@@ -1,4 +1,4 @@
-#include "sqlite.h"
+#include "dv/store/database.h"
 
 #include "dv/core/error.h"
 
@@ -175,21 +175,40 @@ bool Statement::isNull(int column) const
     return sqlite3_column_type(mStmt, column) == SQLITE_NULL;
 }
 
+int Database::changes() const
+{
+    return sqlite3_changes(mDb);
+}
+
+bool Database::hasTable(std::string_view name)
+{
+    Statement st(*this, "SELECT 1 FROM sqlite_schema WHERE type IN ('table', 'view') AND name = ?1");
+    st.bind(1, name);
+    return st.step();
+}
+
 Transaction::Transaction(Database &db)
     : mDb(db)
+    , mNested(sqlite3_get_autocommit(db.handle()) == 0)
 {
-    mDb.exec("BEGIN IMMEDIATE");
+    mDb.exec(mNested ? "SAVEPOINT dv_nested" : "BEGIN IMMEDIATE");
 }
 
 Transaction::~Transaction()
 {
-    if (!mDone)
+    if (mDone)
+        return;
+    if (mNested) {
+        sqlite3_exec(mDb.handle(), "ROLLBACK TO dv_nested", nullptr, nullptr, nullptr);
+        sqlite3_exec(mDb.handle(), "RELEASE dv_nested", nullptr, nullptr, nullptr);
+    } else {
         sqlite3_exec(mDb.handle(), "ROLLBACK", nullptr, nullptr, nullptr);
+    }
 }
 
 void Transaction::commit()
 {
-    mDb.exec("COMMIT");
+    mDb.exec(mNested ? "RELEASE dv_nested" : "COMMIT");
     mDone = true;
 }
 

@@ -1,6 +1,8 @@
 #pragma once
-// A thin RAII layer over SQLite's C API, private to the store. Every failure becomes a
-// dv::Error that names the project file.
+// A thin RAII layer over SQLite's C API, for the module stores (corpus, models,
+// landmarks, tracks, and later gestures, visemes, rigs and curves) that keep their tables
+// in the project file. Every failure becomes a dv::Error that names the project file.
+// SQLite's own header stays inside the store module.
 
 #include <cstdint>
 #include <optional>
@@ -60,6 +62,10 @@ public:
 
     void exec(std::string_view sql);
     std::int64_t lastInsertRowId() const;
+    // Rows changed by the last INSERT, UPDATE or DELETE.
+    int changes() const;
+    // True when a table (or view) of that name exists in the main schema.
+    bool hasTable(std::string_view name);
     sqlite3 *handle() const { return mDb; }
     const std::string &path() const { return mPath; }
 
@@ -74,7 +80,9 @@ private:
     std::string mPath;
 };
 
-// BEGIN IMMEDIATE ... COMMIT; rolls back when destroyed without commit().
+// BEGIN IMMEDIATE ... COMMIT; rolls back when destroyed without commit(). Inside another
+// transaction it is a SAVEPOINT instead, so that stores can call each other: the inner
+// part rolls back alone, and nothing is durable until the outermost commit.
 class Transaction
 {
 public:
@@ -86,6 +94,7 @@ public:
 
 private:
     Database &mDb;
+    bool mNested = false;
     bool mDone = false;
 };
 
