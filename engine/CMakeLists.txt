@@ -5,6 +5,7 @@ find_package(SQLite3 REQUIRED)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
+find_package(ZLIB REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil libswresample)
 
@@ -48,8 +49,9 @@ function(dv_add_engine_module name)
 endfunction()
 
 dv_add_engine_module(core
-  SOURCES src/core/error.cpp src/core/parallel.cpp src/core/phoneset.cpp src/core/tier.cpp src/core/timebase.cpp
-  PRIVATE_LIBS Threads::Threads)
+  SOURCES src/core/archive.cpp src/core/error.cpp src/core/parallel.cpp src/core/phoneset.cpp src/core/tier.cpp
+          src/core/timebase.cpp
+  PRIVATE_LIBS Threads::Threads ZLIB::ZLIB)
 target_link_libraries(dv_core PUBLIC Threads::Threads)
 
 dv_add_engine_module(io

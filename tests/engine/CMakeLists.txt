@@ -1,4 +1,7 @@
-dv_add_engine_test(test_core SOURCES core/test_timebase.cpp core/test_phoneset.cpp core/test_tier.cpp core/test_parallel.cpp)
+find_package(ZLIB REQUIRED) # the archive tests re-checksum hand-damaged archives
+dv_add_engine_test(test_core SOURCES core/test_timebase.cpp core/test_phoneset.cpp core/test_tier.cpp core/test_parallel.cpp
+                             core/test_archive.cpp)
+target_link_libraries(test_core PRIVATE ZLIB::ZLIB)
 dv_add_engine_test(test_textgrid SOURCES io/test_textgrid.cpp)
 dv_add_engine_test(test_segmentlabels SOURCES io/test_segmentlabels.cpp)
 dv_add_engine_test(test_project SOURCES store/test_project.cpp)
@@ -6,6 +9,8 @@ dv_add_engine_test(test_importer SOURCES store/test_importer.cpp)
 dv_add_engine_test(test_media SOURCES media/test_media.cpp)
 dv_add_engine_test(test_samplecorpus SOURCES sample/test_samplecorpus.cpp LABELS sample)
 dv_add_engine_test(test_aam SOURCES aam/test_aam.cpp LABELS aam)
+dv_add_engine_test(test_modelarchive SOURCES aam/test_modelarchive.cpp LABELS aam)
+target_link_libraries(test_modelarchive PRIVATE ZLIB::ZLIB)
 dv_add_engine_test(test_tracking SOURCES aam/test_tracking.cpp LABELS aam)
 dv_add_engine_test(test_ibug SOURCES aam/test_ibug.cpp LABELS aam)
 # The tracking test compares with OpenCV's Lucas-Kanade tracker.

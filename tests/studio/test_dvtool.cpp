@@ -1,6 +1,8 @@
 // dvtool as a user meets it: help, version, usage errors, and a whole import / info /
 // export cycle on the real GRID clips, run as a separate process.
 
+#include "dv/store/modelstore.h"
+#include "dv/store/project.h"
 #include "uitestsupport.h"
 
 #include <QDir>
@@ -267,6 +269,29 @@ void test_Dvtool::sampleAnnotateBuildTrackCycle()
     r = dvtool({QStringLiteral("landmarks"), QStringLiteral("import"), other, dir.filePath(QStringLiteral("pts"))});
     QVERIFY2(r.code == 0, qPrintable(r.err));
     QVERIFY(r.out.startsWith(QStringLiteral("Imported 20 landmark files")));
+
+    // A damaged model (truncated, then one flipped bit) is refused by name, never used.
+    std::string good;
+    {
+        auto p = dv::Project::open(project.toStdString());
+        dv::ModelStore models(*p);
+        good = models.modelData(models.newestModel("aam")->id);
+        models.addModel({0, "truncated", "aam", "lips-and-jaw-34", "", "", ""}, good.substr(0, good.size() / 2));
+    }
+    r = dvtool({QStringLiteral("aam"), QStringLiteral("modes"), project, QStringLiteral("--png"), dir.filePath(QStringLiteral("m2"))});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains(QStringLiteral("(truncated) cannot be used: the stored appearance model is damaged: it is truncated")),
+             qPrintable(r.err));
+    {
+        auto p = dv::Project::open(project.toStdString());
+        std::string flipped = good;
+        flipped[flipped.size() / 3] = char(flipped[flipped.size() / 3] ^ 0x10);
+        dv::ModelStore(*p).addModel({0, "flipped", "aam", "lips-and-jaw-34", "", "", ""}, flipped);
+    }
+    r = dvtool({QStringLiteral("track"), project});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains(QStringLiteral("(flipped) cannot be used: the stored appearance model is damaged: its checksum")),
+             qPrintable(r.err));
 }
 
 QTEST_GUILESS_MAIN(test_Dvtool)

@@ -216,10 +216,12 @@ const pipeline::ProjectModel *ProjectDocument::model()
 {
     if (!mModelLoaded) {
         mModelLoaded = true;
+        mModelError.clear();
         try {
             mModel = pipeline::loadNewestModel(*mProject);
         } catch (const Error &e) {
-            emit errorOccurred(toQString(e.what()));
+            mModelError = toQString(e.what());
+            emit errorOccurred(mModelError);
         }
     }
     return mModel ? &*mModel : nullptr;

@@ -84,6 +84,9 @@ public:
 
     // ---- the appearance model and tracks (the project's newest model)
     const pipeline::ProjectModel *model();
+    // Why the newest stored model cannot be used (damaged, or built by another version),
+    // or empty. Set by model(); such a model is refused, never used.
+    const QString &modelError() const { return mModelError; }
     // Builds a model from every annotation (on the calling thread; see runInBackground).
     pipeline::ProjectModel buildModel(const aam::AamBuildOptions &options, const ProgressCallback &progress);
     // Tracks utterances (empty: all) with the model; stores the tracks (calling thread).
@@ -126,6 +129,7 @@ private:
     std::map<std::int64_t, std::vector<LandmarkAnnotation>> mLandmarks;
     std::optional<pipeline::ProjectModel> mModel;
     bool mModelLoaded = false;
+    QString mModelError;
     std::map<std::int64_t, std::vector<StoredTrackFrame>> mTracks;
 };
 

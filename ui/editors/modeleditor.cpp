@@ -137,6 +137,11 @@ void ModelEditor::setDocument(ProjectDocument *document)
     refresh();
 }
 
+QString ModelEditor::statusText() const
+{
+    return mStatus->text();
+}
+
 void ModelEditor::activate()
 {
     refresh();
@@ -159,6 +164,9 @@ void ModelEditor::refresh()
     if (annotated < 3)
         status += QLatin1Char(' ') + tr("Annotate at least 3 frames in the landmarks editor to build a model.");
     mBuild->setEnabled(annotated >= 3);
+    if (!mDocument->modelError().isEmpty())
+        status += QStringLiteral("<br><span style=\"color:#b02818\"><b>") + tr("The stored model cannot be used.")
+            + QStringLiteral("</b> ") + mDocument->modelError().toHtmlEscaped() + QStringLiteral("</span>");
     if (m) {
         status += QStringLiteral("<br><b>") + tr("Model %1").arg(m->id) + QStringLiteral("</b>: ") +
                   toQString(m->model.summary()).toHtmlEscaped();
@@ -212,7 +220,9 @@ void ModelEditor::rebuildSliders()
     mReset->setEnabled(m != nullptr);
     if (!m) {
         mSliderBox->setMinimumHeight(0);
-        mView->setPlaceholder(mDocument ? tr("No model yet: build one from the annotated frames.") : QString());
+        mView->setPlaceholder(!mDocument ? QString()
+                              : mDocument->modelError().isEmpty() ? tr("No model yet: build one from the annotated frames.")
+                                                                   : tr("The stored model cannot be used: build it again."));
         return;
     }
     auto *grid = new QGridLayout(mSliderBox);

@@ -41,6 +41,8 @@ public:
 
     ModelView *modelView() const { return mView; }
     QPushButton *buildButton() const { return mBuild; }
+    // The status line above the modes (rich text).
+    QString statusText() const;
     // The explorer's sliders (value in hundredths of a standard deviation) and what they move.
     struct ModeSlider
     {

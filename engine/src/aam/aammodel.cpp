@@ -1,10 +1,11 @@
 #include "modeldata.h"
 
 #include "dv/aam/fitter.h"
+#include "dv/aam/procrustes.h"
+#include "dv/core/archive.h"
+#include "dv/core/error.h"
 #include "pca.h"
 #include "triangulation.h"
-#include "dv/aam/procrustes.h"
-#include "dv/core/error.h"
 
 #include <algorithm>
 #include <cmath>
@@ -649,224 +650,169 @@ std::string AamModel::summary() const
 
 namespace {
 
-constexpr char kMagic[8] = {'D', 'V', 'A', 'A', 'M', '0', '0', '1'};
+// Layout version of the "aam" archive; bump it whenever the fields below change.
+constexpr std::uint32_t kArchiveVersion = 1;
 
-class Writer
+void putMatrix(ArchiveWriter &w, std::string_view name, const Eigen::MatrixXd &m)
 {
-public:
-    void raw(const void *p, std::size_t n) { out.append(static_cast<const char *>(p), n); }
-    void i32(std::int32_t v) { raw(&v, sizeof v); }
-    void f64(double v) { raw(&v, sizeof v); }
-    void str(const std::string &s)
-    {
-        i32(std::int32_t(s.size()));
-        raw(s.data(), s.size());
-    }
-    void doubles(const std::vector<double> &v)
-    {
-        i32(std::int32_t(v.size()));
-        raw(v.data(), v.size() * sizeof(double));
-    }
-    void matrix(const Eigen::MatrixXd &m)
-    {
-        i32(std::int32_t(m.rows()));
-        i32(std::int32_t(m.cols()));
-        raw(m.data(), std::size_t(m.size()) * sizeof(double));
-    }
-    void matrixf(const Eigen::MatrixXf &m)
-    {
-        i32(std::int32_t(m.rows()));
-        i32(std::int32_t(m.cols()));
-        raw(m.data(), std::size_t(m.size()) * sizeof(float));
-    }
-    std::string out;
-};
+    w.matrix(name, m.rows(), m.cols(), m.data());
+}
 
-class Reader
+void putMatrix(ArchiveWriter &w, std::string_view name, const Eigen::MatrixXf &m)
 {
-public:
-    explicit Reader(std::string_view b)
-        : bytes(b)
-    {
-    }
-    void raw(void *p, std::size_t n)
-    {
-        if (pos + n > bytes.size())
-            throw Error("the stored appearance model is truncated");
-        std::memcpy(p, bytes.data() + pos, n);
-        pos += n;
-    }
-    std::int32_t i32()
-    {
-        std::int32_t v;
-        raw(&v, sizeof v);
-        if (v < 0 || v > (1 << 28))
-            throw Error("the stored appearance model is damaged");
-        return v;
-    }
-    double f64()
-    {
-        double v;
-        raw(&v, sizeof v);
-        return v;
-    }
-    std::string str()
-    {
-        std::string s(static_cast<std::size_t>(i32()), 0);
-        raw(s.data(), s.size());
-        return s;
-    }
-    std::vector<double> doubles()
-    {
-        std::vector<double> v(static_cast<std::size_t>(i32()));
-        raw(v.data(), v.size() * sizeof(double));
-        return v;
-    }
-    Eigen::MatrixXd matrix()
-    {
-        const int r = i32(), c = i32();
-        Eigen::MatrixXd m(r, c);
-        raw(m.data(), std::size_t(m.size()) * sizeof(double));
-        return m;
-    }
-    Eigen::MatrixXf matrixf()
-    {
-        const int r = i32(), c = i32();
-        Eigen::MatrixXf m(r, c);
-        raw(m.data(), std::size_t(m.size()) * sizeof(float));
-        return m;
-    }
-    std::string_view bytes;
-    std::size_t pos = 0;
-};
+    w.matrix(name, m.rows(), m.cols(), m.data());
+}
+
+Eigen::MatrixXd getMatrix(ArchiveReader &r, std::string_view name, std::int64_t rows, std::int64_t cols)
+{
+    const ArchiveReader::Matrix m = r.matrix(name, rows, cols);
+    return Eigen::Map<const Eigen::MatrixXd>(m.values.data(), Eigen::Index(m.rows), Eigen::Index(m.cols));
+}
 
 } // namespace
 
 std::string AamModel::serialize() const
 {
-    Writer w;
-    w.raw(kMagic, sizeof kMagic);
-    w.str(d->scheme);
-    w.f64(d->options.shapeVariance);
-    w.f64(d->options.appearanceVariance);
-    w.i32(d->options.combinedModes);
-    w.i32(d->options.referenceWidth);
-    w.i32(d->options.levels);
-    w.i32(d->frames);
-    w.i32(d->points);
-    w.i32(std::int32_t(d->mesh.triangles.size()));
+    ArchiveWriter w("aam", kArchiveVersion);
+    w.string("scheme", d->scheme);
+    w.real("shape variance kept", d->options.shapeVariance);
+    w.real("appearance variance kept", d->options.appearanceVariance);
+    w.integer("combined modes asked", d->options.combinedModes);
+    w.integer("reference width", d->options.referenceWidth);
+    w.integer("pyramid levels asked", d->options.levels);
+    w.integer("training frames", d->frames);
+    w.integer("points", d->points);
+    std::vector<std::int64_t> triangles, segments;
     for (std::size_t t = 0; t < d->mesh.triangles.size(); ++t) {
-        for (int v : d->mesh.triangles[t])
-            w.i32(v);
-        w.i32(int(d->mesh.segments[t]));
+        triangles.insert(triangles.end(), d->mesh.triangles[t].begin(), d->mesh.triangles[t].end());
+        segments.push_back(int(d->mesh.segments[t]));
     }
+    w.integers("triangles", triangles);
+    w.integers("segments", segments);
     std::vector<double> mean;
     for (const Point2d &p : d->mean) {
         mean.push_back(p.x);
         mean.push_back(p.y);
     }
-    w.doubles(mean);
-    w.matrix(d->shapeModes);
-    w.doubles(d->shapeVar);
-    w.f64(d->shapeTotal);
-    w.doubles(d->innerVar);
-    w.doubles(d->faceVar);
-    w.f64(d->innerTotal);
-    w.f64(d->faceTotal);
-    w.f64(d->wp);
-    w.f64(d->wl);
-    w.matrix(d->bMean);
-    w.matrix(d->q);
-    w.doubles(d->combinedVar);
-    w.f64(d->combinedTotal);
-    w.f64(d->residualThreshold);
-    w.i32(std::int32_t(d->levels.size()));
+    w.reals("mean shape", mean);
+    putMatrix(w, "shape modes", d->shapeModes);
+    w.reals("shape variances", d->shapeVar);
+    w.real("shape total variance", d->shapeTotal);
+    w.reals("inner variances", d->innerVar);
+    w.reals("face variances", d->faceVar);
+    w.real("inner total variance", d->innerTotal);
+    w.real("face total variance", d->faceTotal);
+    w.real("shape weight", d->wp);
+    w.real("appearance weight", d->wl);
+    putMatrix(w, "b mean", Eigen::MatrixXd(d->bMean));
+    putMatrix(w, "combined modes", d->q);
+    w.reals("combined variances", d->combinedVar);
+    w.real("combined total variance", d->combinedTotal);
+    w.real("residual threshold", d->residualThreshold);
+    w.integer("levels", std::int64_t(d->levels.size()));
     for (const Data::Level &L : d->levels) {
-        w.f64(L.scale);
-        w.f64(L.offset.x);
-        w.f64(L.offset.y);
-        w.i32(L.pyramid);
-        w.i32(L.warp.width());
-        w.i32(L.warp.height());
-        w.i32(L.n1);
-        w.i32(L.n2);
-        w.matrixf(L.a0);
-        w.matrixf(L.a);
+        w.real("level scale", L.scale);
+        w.real("level offset x", L.offset.x);
+        w.real("level offset y", L.offset.y);
+        w.integer("level pyramid", L.pyramid);
+        w.integer("level width", L.warp.width());
+        w.integer("level height", L.warp.height());
+        w.integer("level inner modes", L.n1);
+        w.integer("level face modes", L.n2);
+        putMatrix(w, "level mean texture", Eigen::MatrixXf(L.a0));
+        putMatrix(w, "level appearance modes", L.a);
     }
-    return w.out;
+    return w.finish();
 }
 
 AamModel AamModel::deserialize(std::string_view bytes)
 {
-    Reader r(bytes);
-    char magic[8];
-    r.raw(magic, sizeof magic);
-    if (std::memcmp(magic, kMagic, 5) != 0)
-        throw Error("not a DV Studio appearance model");
-    if (std::memcmp(magic, kMagic, sizeof kMagic) != 0)
-        throw Error("the appearance model was stored by another version of DV Studio; build it again");
+    // Every size is checked against the others before anything is built from it, so a
+    // damaged model is refused here and never reaches Eigen or the fitter.
+    ArchiveReader r(bytes, "aam", kArchiveVersion, "the stored appearance model");
     auto d = std::make_shared<Data>();
-    d->scheme = r.str();
-    d->options.shapeVariance = r.f64();
-    d->options.appearanceVariance = r.f64();
-    d->options.combinedModes = r.i32();
-    d->options.referenceWidth = r.i32();
-    d->options.levels = r.i32();
-    d->frames = r.i32();
-    d->points = r.i32();
-    const int triangles = r.i32();
-    for (int t = 0; t < triangles; ++t) {
+    d->scheme = r.string("scheme");
+    d->options.shapeVariance = r.real("shape variance kept");
+    d->options.appearanceVariance = r.real("appearance variance kept");
+    d->options.combinedModes = int(r.integer("combined modes asked", 1, 1000));
+    d->options.referenceWidth = int(r.integer("reference width", 8, 4096));
+    d->options.levels = int(r.integer("pyramid levels asked", 1, 8));
+    d->frames = int(r.integer("training frames", 3, 1 << 24));
+    d->points = int(r.integer("points", 3, 10000));
+    const auto triangles = r.integers("triangles");
+    const auto segments = r.integers("segments", std::int64_t(triangles.size() / 3));
+    if (triangles.empty() || triangles.size() % 3 != 0)
+        r.fail("the mesh has " + std::to_string(triangles.size()) + " triangle corners");
+    for (std::size_t t = 0; t < segments.size(); ++t) {
         Triangle tri;
-        for (int &v : tri) {
-            v = r.i32();
-            if (v >= d->points)
-                throw Error("the stored appearance model is damaged");
+        for (int k = 0; k < 3; ++k) {
+            const std::int64_t v = triangles[3 * t + std::size_t(k)];
+            if (v < 0 || v >= d->points)
+                r.fail("triangle " + std::to_string(t) + " names point " + std::to_string(v) + " of "
+                       + std::to_string(d->points));
+            tri[std::size_t(k)] = int(v);
         }
+        if (segments[t] != 0 && segments[t] != 1)
+            r.fail("triangle " + std::to_string(t) + " is in segment " + std::to_string(segments[t]));
         d->mesh.triangles.push_back(tri);
-        d->mesh.segments.push_back(Segment(r.i32()));
+        d->mesh.segments.push_back(Segment(segments[t]));
     }
-    const std::vector<double> mean = r.doubles();
+    const std::vector<double> mean = r.reals("mean shape", 2 * std::int64_t(d->points));
     for (std::size_t i = 0; i + 1 < mean.size(); i += 2)
         d->mean.push_back({mean[i], mean[i + 1]});
-    d->shapeModes = r.matrix();
-    d->shapeVar = r.doubles();
-    d->shapeTotal = r.f64();
-    d->innerVar = r.doubles();
-    d->faceVar = r.doubles();
-    d->innerTotal = r.f64();
-    d->faceTotal = r.f64();
-    d->wp = r.f64();
-    d->wl = r.f64();
-    d->bMean = r.matrix();
-    d->q = r.matrix();
-    d->combinedVar = r.doubles();
-    d->combinedTotal = r.f64();
-    d->residualThreshold = r.f64();
-    const int levels = r.i32();
-    for (int l = 0; l < levels; ++l) {
+    d->shapeModes = getMatrix(r, "shape modes", 2 * std::int64_t(d->points), -1);
+    const std::int64_t m = d->shapeModes.cols();
+    d->shapeVar = r.reals("shape variances", m);
+    d->shapeTotal = r.real("shape total variance");
+    d->innerVar = r.reals("inner variances");
+    d->faceVar = r.reals("face variances");
+    d->innerTotal = r.real("inner total variance");
+    d->faceTotal = r.real("face total variance");
+    d->wp = r.real("shape weight");
+    d->wl = r.real("appearance weight");
+    // Eq 3: b = [Wp p; Wl λ1; λ2], so dim(b) = shape modes + inner modes + face modes.
+    const std::int64_t dimB = m + std::int64_t(d->innerVar.size()) + std::int64_t(d->faceVar.size());
+    d->bMean = getMatrix(r, "b mean", dimB, 1).col(0);
+    d->q = getMatrix(r, "combined modes", dimB, -1);
+    d->combinedVar = r.reals("combined variances", d->q.cols());
+    d->combinedTotal = r.real("combined total variance");
+    d->residualThreshold = r.real("residual threshold");
+    const std::int64_t levels = r.integer("levels", 1, 8);
+    for (std::int64_t l = 0; l < levels; ++l) {
         Data::Level L;
-        L.scale = r.f64();
-        L.offset.x = r.f64();
-        L.offset.y = r.f64();
-        L.pyramid = r.i32();
-        const int w = r.i32(), h = r.i32();
-        L.n1 = r.i32();
-        L.n2 = r.i32();
-        L.a0 = r.matrixf();
-        L.a = r.matrixf();
-        L.warp = PiecewiseAffineWarp(d->toReference(d->mean, L), d->mesh.triangles, w, h);
+        L.scale = r.real("level scale");
+        L.offset.x = r.real("level offset x");
+        L.offset.y = r.real("level offset y");
+        L.pyramid = int(r.integer("level pyramid", 0, 16));
+        const int w = int(r.integer("level width", 1, 8192)), h = int(r.integer("level height", 1, 8192));
+        L.n1 = int(r.integer("level inner modes", 0, 10000));
+        L.n2 = int(r.integer("level face modes", 0, 10000));
+        if (l == 0 && (L.n1 != int(d->innerVar.size()) || L.n2 != int(d->faceVar.size())))
+            r.fail("the finest level has " + std::to_string(L.n1) + " + " + std::to_string(L.n2)
+                   + " appearance modes, the model " + std::to_string(d->innerVar.size()) + " + "
+                   + std::to_string(d->faceVar.size()));
+        if (!(L.scale > 0))
+            r.fail("level " + std::to_string(l) + " has scale " + std::to_string(L.scale));
+        // The mean shape must lie inside the level's reference frame, or the warp's pixel
+        // tables would index outside it.
+        const Shape2d reference = d->toReference(d->mean, L);
+        for (const Point2d &p : reference)
+            if (!(p.x >= -1 && p.y >= -1 && p.x <= w && p.y <= h))
+                r.fail("level " + std::to_string(l) + "'s mean shape lies outside its " + std::to_string(w) + "x"
+                       + std::to_string(h) + " reference frame");
+        L.warp = PiecewiseAffineWarp(reference, d->mesh.triangles, w, h);
         for (const auto &px : L.warp.pixels())
             L.segment.push_back(std::uint8_t(d->mesh.segments[std::size_t(px.triangle)]));
-        if (L.a0.size() != L.warp.pixelCount())
-            throw Error("the stored appearance model is damaged");
+        const std::int64_t pixels = L.warp.pixelCount();
+        L.a0 = getMatrix(r, "level mean texture", pixels, 1).col(0).cast<float>();
+        L.a = getMatrix(r, "level appearance modes", pixels, L.n1 + L.n2).cast<float>();
         d->levels.push_back(std::move(L));
     }
-    if (d->levels.empty() || int(d->mean.size()) != d->points)
-        throw Error("the stored appearance model is damaged");
+    r.finish();
     d->derive();
-    AamModel m;
-    m.d = d;
-    return m;
+    AamModel model;
+    model.d = d;
+    return model;
 }
 
 } // namespace dv::aam

@@ -192,7 +192,14 @@ std::optional<ProjectModel> loadNewestModel(Project &project)
     const auto stored = ModelStore(project).newestModel("aam");
     if (!stored)
         return std::nullopt;
-    return ProjectModel{stored->id, AamModel::deserialize(ModelStore(project).modelData(stored->id))};
+    try {
+        return ProjectModel{stored->id, AamModel::deserialize(ModelStore(project).modelData(stored->id))};
+    } catch (const Error &e) {
+        // Refused, never used: say which model and what to do.
+        throw Error(project.path().string(), 0,
+                    "model " + std::to_string(stored->id) + " (" + stored->name + ") cannot be used: " + e.what()
+                        + "; build the appearance model again");
+    }
 }
 
 TrackSummary trackProject(Project &project, const ProjectModel &model, const std::vector<std::int64_t> &which,

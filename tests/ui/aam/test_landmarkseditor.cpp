@@ -40,6 +40,7 @@ private slots:
     void dragALandmarkIsStoredAndUndone();
     void rubberBandMovesPointsTogether();
     void buildModelAndTheExplorerFollowsTheSliders();
+    void aDamagedModelIsRefusedInTheModelEditor();
     void trackingChangesTheStatusColumn();
     void oneClickInTheFramesListGoesToTheFrame();
 
@@ -211,6 +212,33 @@ void test_LandmarksEditor::buildModelAndTheExplorerFollowsTheSliders()
     dvtest::screenshot(mWindow.get(), QStringLiteral("model-editor"));
     auto reader = Project::open(mPath.toStdString(), OpenMode::ReadOnly);
     QVERIFY(dv::ModelStore(*reader).newestModel("aam"));
+}
+
+void test_LandmarksEditor::aDamagedModelIsRefusedInTheModelEditor()
+{
+    // Store a copy of the model built above with one bit flipped, as the newest model.
+    mWindow.reset();
+    std::int64_t damaged = 0;
+    {
+        auto p = Project::open(mPath.toStdString());
+        ModelStore models(*p);
+        std::string bytes = models.modelData(models.newestModel("aam")->id);
+        bytes[bytes.size() / 2] = char(bytes[bytes.size() / 2] ^ 0x04);
+        damaged = models.addModel({0, "damaged", "aam", "lips-and-jaw-34", "", "", ""}, bytes);
+    }
+    init();
+    mWindow->showEditor(QStringLiteral("model"));
+    ModelEditor *editor = mWindow->modelEditor();
+    QVERIFY(!mWindow->document()->model());
+    QVERIFY2(mWindow->document()->modelError().contains(QStringLiteral("checksum")),
+             qPrintable(mWindow->document()->modelError()));
+    QVERIFY(editor->statusText().contains(QStringLiteral("The stored model cannot be used.")));
+    QVERIFY(editor->statusText().contains(QStringLiteral("(damaged) cannot be used: the stored appearance model is damaged")));
+    QVERIFY(editor->sliders().empty());
+    dvtest::screenshot(mWindow.get(), QStringLiteral("model-editor-damaged-model"));
+    // Remove it again for the tests that follow.
+    mWindow.reset();
+    ModelStore(*Project::open(mPath.toStdString())).removeModel(damaged);
 }
 
 void test_LandmarksEditor::trackingChangesTheStatusColumn()
