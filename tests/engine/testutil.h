@@ -2,6 +2,7 @@
 // Helpers shared by the engine tests: test data paths and scratch folders.
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <fstream>
@@ -12,6 +13,15 @@
 #include <unistd.h>
 
 namespace dvtest {
+
+// True in CI (the environment variable CI is "true", as GitHub Actions, GitLab CI and most
+// others set it). CI has the workspace's shared data and Festival, so a test must not skip
+// there for want of them.
+inline bool inCi()
+{
+    const char *ci = std::getenv("CI");
+    return ci && std::string_view(ci) == "true";
+}
 
 inline std::filesystem::path dataPath(std::string_view relative)
 {
@@ -81,3 +91,14 @@ inline std::map<std::string, std::string> ffprobeVideoStream(const std::filesyst
 }
 
 } // namespace dvtest
+
+// Skips the current test for a missing input (`reason` streams into the message); ctest
+// reports the test as skipped (tests/engine/gtestmain.cpp). In CI, where the input must be
+// there, the test fails instead. Use inside a TEST body, like GTEST_SKIP().
+#define DV_SKIP_OR_FAIL_IN_CI(reason)                                                                             \
+    do {                                                                                                          \
+        if (::dvtest::inCi())                                                                                     \
+            GTEST_FAIL() << reason << " (CI=true: this input must be present in CI)";                             \
+        else                                                                                                      \
+            GTEST_SKIP() << reason;                                                                               \
+    } while (false)

@@ -44,7 +44,7 @@ TEST_P(IbugFiles, LandOnTheLipsAndJawOfThePhoto)
     const std::string name = GetParam();
     const auto pts = shared(name + ".pts");
     if (!std::filesystem::exists(pts))
-        GTEST_SKIP() << "the shared real data is not here: " << pts;
+        DV_SKIP_OR_FAIL_IN_CI("the shared real data is not here: " << pts);
     const LandmarkScheme &scheme = LandmarkScheme::lipsAndJaw34();
     const Shape2d ibug = readPts(pts);
     ASSERT_EQ(ibug.size(), 68u);

@@ -362,30 +362,34 @@ TEST(SampleCorpus, ImportsAsASyntheticProjectWithItsGroundTruth)
     EXPECT_EQ(project->summary().synthetic, 3);
 }
 
-TEST(SampleCorpus, FestivalSpeaksWithAudioOrTheGeneratorSaysWhyNot)
+// Its own ctest entry (tests/engine/CMakeLists.txt), so that without Festival ctest shows
+// this test skipped and the rest of the program passed.
+TEST(SampleCorpus, FestivalSpeaksWithAudio)
 {
     const FestivalStatus festival = findFestival();
-    if (!festival.available) {
-        std::printf("Festival is not installed here: %s\n", festival.problem.c_str());
-    } else {
-        dvtest::TempDir dir;
-        SampleCorpusOptions o;
-        o.sentences = 2;
-        o.width = 160;
-        o.height = 120;
-        o.speech = SpeechSource::Festival;
-        o.outDir = dir / "f";
-        const auto s = generateSampleCorpus(o);
-        EXPECT_TRUE(s.festival);
-        for (const std::string &name : s.names) {
-            const auto wav = o.outDir / (name + ".wav");
-            ASSERT_TRUE(std::filesystem::exists(wav));
-            const dv::TierSet tg = dv::io::readTextGrid(o.outDir / (name + ".TextGrid"));
-            // 16 kHz mono 16-bit: the audio lasts as long as the phones (within 50 ms).
-            const double seconds = double(std::filesystem::file_size(wav) - 44) / 32000.0;
-            EXPECT_NEAR(seconds, tg.xmax, 0.05) << name;
-        }
+    if (!festival.available)
+        DV_SKIP_OR_FAIL_IN_CI(festival.problem);
+    dvtest::TempDir dir;
+    SampleCorpusOptions o;
+    o.sentences = 2;
+    o.width = 160;
+    o.height = 120;
+    o.speech = SpeechSource::Festival;
+    o.outDir = dir / "f";
+    const auto s = generateSampleCorpus(o);
+    EXPECT_TRUE(s.festival);
+    for (const std::string &name : s.names) {
+        const auto wav = o.outDir / (name + ".wav");
+        ASSERT_TRUE(std::filesystem::exists(wav));
+        const dv::TierSet tg = dv::io::readTextGrid(o.outDir / (name + ".TextGrid"));
+        // 16 kHz mono 16-bit: the audio lasts as long as the phones (within 50 ms).
+        const double seconds = double(std::filesystem::file_size(wav) - 44) / 32000.0;
+        EXPECT_NEAR(seconds, tg.xmax, 0.05) << name;
     }
+}
+
+TEST(SampleCorpus, WithoutFestivalTheGeneratorSaysWhyNot)
+{
     // Without Festival on PATH the generator says so and still makes the corpus.
     const std::string path = std::getenv("PATH") ? std::getenv("PATH") : "";
     setenv("PATH", "/nonexistent", 1);
