@@ -9,6 +9,7 @@ dv_add_engine_test(test_samplecorpus SOURCES sample/test_samplecorpus.cpp LABELS
 dv_add_engine_test(test_aam SOURCES aam/test_aam.cpp LABELS aam)
 dv_add_engine_test(test_tracking SOURCES aam/test_tracking.cpp LABELS aam)
 dv_add_engine_test(test_ibug SOURCES aam/test_ibug.cpp LABELS aam)
+dv_add_engine_test(test_workflow SOURCES aam/test_workflow.cpp LABELS aam)
 # The tracking test compares with OpenCV's Lucas-Kanade tracker.
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs video)
 target_link_libraries(test_tracking PRIVATE ${OpenCV_LIBS})

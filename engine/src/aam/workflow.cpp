@@ -243,12 +243,13 @@ TrackSummary trackProject(Project &project, const ProjectModel &model, const std
 
 std::string TrackAccuracy::briefReport() const
 {
-    char buf[320];
+    char buf[400];
     std::snprintf(buf, sizeof buf,
-                  "median %.2f%%, 95th percentile %.2f%% of the mouth width over %d frames of %d utterances; "
-                  "%d frames off by more than %.0f%%, %d of them flagged; %d flagged in all",
-                  100 * medianError, 100 * p95Error, frames, utterances, failedFrames, 100 * failure, failedAndFlagged,
-                  flaggedFrames);
+                  "median %.2f%%, 95th percentile %.2f%% of the mouth width over %d tracked frames of %d utterances "
+                  "(%d annotated frames not counted); %d frames off by more than %.0f%%, %d of them flagged; %d "
+                  "flagged in all",
+                  100 * medianError, 100 * p95Error, frames, utterances, annotatedFrames, failedFrames, 100 * failure,
+                  failedAndFlagged, flaggedFrames);
     return buf;
 }
 
@@ -274,6 +275,12 @@ std::optional<TrackAccuracy> trackAccuracy(const Project &project, const std::ve
         for (const StoredTrackFrame &f : track) {
             if (f.frame < 0 || std::size_t(f.frame) >= truth.size() || f.points.size() != truth[0].size())
                 continue;
+            // An annotated frame keeps its annotation, here the ground truth itself: its
+            // error is zero by construction and says nothing about the tracker.
+            if (f.annotated) {
+                ++a.annotatedFrames;
+                continue;
+            }
             const auto &gt = truth[std::size_t(f.frame)];
             const LandmarkScheme &scheme = LandmarkScheme::lipsAndJaw34();
             const auto &l = gt[std::size_t(scheme.leftCorner())], &r = gt[std::size_t(scheme.rightCorner())];

@@ -59,14 +59,16 @@ std::optional<ProjectModel> loadNewestModel(const Project &project);
 TrackSummary trackProject(Project &project, const ProjectModel &model, const std::vector<std::int64_t> &utterances,
                           const TrackOptions &options = {}, const ProgressCallback &progress = {});
 
-// How well the newest tracks match the sample corpus's ground truth, over the given
-// utterances (empty: all) that have it. Point errors are in fractions of the true mouth
-// width (corner to corner); a frame whose worst point is off by more than `failure` of
-// the mouth width counts as a failed fit.
+// How well the newest tracks match the sample corpus's ground truth, over the tracked
+// (not annotated) frames of the given utterances (empty: all) that have it: an annotated
+// frame keeps its annotation, which for the sample corpus is the ground truth. Point errors
+// are in fractions of the true mouth width (corner to corner); a frame whose worst point
+// is off by more than `failure` of the mouth width counts as a failed fit.
 struct TrackAccuracy
 {
     int utterances = 0;
-    int frames = 0;
+    int frames = 0;          // tracked frames measured
+    int annotatedFrames = 0; // annotated frames left out
     double medianError = 0;
     double p95Error = 0;
     int failedFrames = 0;
@@ -74,7 +76,8 @@ struct TrackAccuracy
     int flaggedFrames = 0;
     double failure = 0.05;
 
-    // "median 0.31%, 95th percentile 1.45% of the mouth width over 480 frames; ..."
+    // "median 0.31%, 95th percentile 1.45% of the mouth width over 450 tracked frames of 6
+    // utterances (30 annotated frames not counted); ..."
     std::string briefReport() const;
 };
 // nullopt when no tracked utterance has ground truth (a real corpus).
