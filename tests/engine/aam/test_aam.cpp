@@ -326,15 +326,58 @@ TEST(Fitter, RecoversAnImageTheModelSynthesised)
 TEST(AamModel, CombinedModelFollowsEquationsThreeAndFour)
 {
     const AamModel &m = model();
-    auto sum = [](const std::vector<double> &v) {
-        double s = 0;
-        for (double x : v)
-            s += x;
-        return s;
+    // Measured on the training frames themselves, not read from the model: each frame's
+    // shape parameters p, and its appearance parameters λ1 (inner mouth) and λ2 (the rest)
+    // as the model reads them at the frame's true landmarks.
+    const auto frames = trainingFrames();
+    std::vector<ModelParams> params;
+    for (const TrainingFrame &f : frames)
+        params.push_back(evaluate(m, greyPyramid(f.image), f.shape).params);
+    auto totalVariance = [&](auto block) {
+        const std::size_t dims = block(params[0]).size();
+        double total = 0;
+        for (std::size_t k = 0; k < dims; ++k) {
+            double mean = 0, squares = 0;
+            for (const ModelParams &p : params)
+                mean += block(p)[k] / double(params.size());
+            for (const ModelParams &p : params)
+                squares += (block(p)[k] - mean) * (block(p)[k] - mean);
+            total += squares / double(params.size() - 1);
+        }
+        return total;
     };
-    EXPECT_NEAR(m.shapeWeight(), std::sqrt(sum(m.faceVariances()) / sum(m.shapeVariances())), 1e-12);
-    EXPECT_NEAR(m.appearanceWeight(), std::sqrt(sum(m.faceVariances()) / sum(m.innerVariances())), 1e-12);
+    const double shapeVar = totalVariance([](const ModelParams &p) { return p.shape; });
+    const double innerVar = totalVariance([](const ModelParams &p) { return p.inner; });
+    const double faceVar = totalVariance([](const ModelParams &p) { return p.face; });
+    ASSERT_GT(shapeVar, 0);
+    // Shape is measured in Procrustes units (the mean shape has rms radius 1), appearance in
+    // grey levels normalised to unit variance over ~8000 pixels: without the weights of
+    // eq 4, appearance would swamp shape in c.
+    EXPECT_GT(faceVar / shapeVar, 100.0);
+    // Eq 4 makes the blocks of b (eq 3) commensurate: weighted, the shape parameters and
+    // the inner-mouth parameters vary as much in total as the face parameters do.
+    const double wp = m.shapeWeight(), wl = m.appearanceWeight();
+    std::printf("total variance over the training frames: shape %.3g, inner mouth %.3g, face %.3g; weighted shape / "
+                "face %.4f, weighted inner / face %.4f; c / face %.4f\n",
+                shapeVar, innerVar, faceVar, wp * wp * shapeVar / faceVar, wl * wl * innerVar / faceVar,
+                m.combinedTotalVariance() / faceVar);
+    EXPECT_NEAR(wp * wp * shapeVar / faceVar, 1.0, 0.01);
+    EXPECT_NEAR(wl * wl * innerVar / faceVar, 1.0, 0.01);
+    // So c's dimensions together carry the variance of three such blocks, 3 Σσ²(λ2), and
+    // each of them as much as the model says: c of the training frames has zero mean and
+    // the variances the combined PCA found.
+    EXPECT_NEAR(m.combinedTotalVariance() / faceVar, 3.0, 0.03);
     EXPECT_EQ(m.combinedModes(), std::min(20, 29));
+    for (int k = 0; k < m.combinedModes(); ++k) {
+        double mean = 0, squares = 0;
+        for (const ModelParams &p : params)
+            mean += p.combined[std::size_t(k)] / double(params.size());
+        for (const ModelParams &p : params)
+            squares += (p.combined[std::size_t(k)] - mean) * (p.combined[std::size_t(k)] - mean);
+        const double variance = squares / double(params.size() - 1);
+        EXPECT_NEAR(mean, 0.0, 0.01 * std::sqrt(m.combinedVariances()[0])) << "c" << k + 1;
+        EXPECT_NEAR(variance / m.combinedVariances()[std::size_t(k)], 1.0, 0.02) << "c" << k + 1;
+    }
     // c and (p, λ1, λ2) convert both ways (within the combined model's span).
     const ModelParams p = m.split({1.0, -0.5, 0.25});
     const std::vector<double> c = m.combine(p);
@@ -343,7 +386,6 @@ TEST(AamModel, CombinedModelFollowsEquationsThreeAndFour)
     EXPECT_NEAR(c[2], 0.25, 1e-9);
     // A serialised model fits the same as the original.
     const AamModel copy = AamModel::deserialize(m.serialize());
-    const auto frames = trainingFrames(2);
     const auto pyramid = greyPyramid(frames[1].image);
     const FitResult a = fit(m, pyramid, frames[0].shape), b = fit(copy, pyramid, frames[0].shape);
     EXPECT_LT(rms(a.shape, b.shape), 1e-4);
