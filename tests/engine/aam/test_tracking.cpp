@@ -22,6 +22,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <map>
 #include <tuple>
 
 using namespace dv;
@@ -81,43 +82,107 @@ std::vector<std::pair<int, int>> spreadFrames(const std::vector<std::vector<std:
     return picked;
 }
 
+// The test's set-up for one seed: a sample corpus of 14 utterances, a model built from 30
+// frames spread over the first 8 (ground truth standing in for a person's clicks), and the
+// other 6 to track from the first training frame (of another utterance).
+struct Scenario
+{
+    static constexpr int kTrainingUtterances = 8;
+
+    explicit Scenario(std::uint64_t seed)
+    {
+        options.outDir = dir / "corpus";
+        options.sentences = 14;
+        options.seed = seed;
+        options.speech = sample::SpeechSource::Shipped;
+        corpus = sample::generateSampleCorpus(options);
+        for (const std::string &name : corpus.names)
+            truth.push_back(sample::readLandmarksCsv(options.outDir / (name + ".landmarks.csv")));
+        std::vector<std::vector<std::array<sample::Point2, 34>>> trainTruth(truth.begin(),
+                                                                             truth.begin() + kTrainingUtterances);
+        for (const auto &[u, k] : spreadFrames(trainTruth, 30)) {
+            VideoReader video(options.outDir / (corpus.names[std::size_t(u)] + ".mp4"));
+            frames.push_back({video.frame(k), toShape(truth[std::size_t(u)][std::size_t(k)])});
+        }
+        model = AamModel::build(LandmarkScheme::lipsAndJaw34(), frames, {});
+        for (std::size_t u = kTrainingUtterances; u < corpus.names.size(); ++u)
+            inputs.push_back({options.outDir / (corpus.names[u] + ".mp4"), {}, frames.front().shape});
+    }
+
+    // Ground truth of tracked utterance i (inputs[i]).
+    const std::vector<std::array<sample::Point2, 34>> &trackedTruth(std::size_t i) const
+    {
+        return truth[kTrainingUtterances + i];
+    }
+
+    dvtest::TempDir dir;
+    sample::SampleCorpusOptions options;
+    sample::SampleCorpusSummary corpus;
+    std::vector<std::vector<std::array<sample::Point2, 34>>> truth;
+    std::vector<TrainingFrame> frames;
+    AamModel model;
+    std::vector<TrackInput> inputs;
+};
+
+// A frame whose worst point is off by more than 5% of the mouth width is a failed fit:
+// how many of those are flagged, and how many flags are false alarms.
+struct FlagCounts
+{
+    int frames = 0, failures = 0, failuresFlagged = 0, flagged = 0, falseAlarms = 0;
+    double worstUnflagged = 0;
+
+    void add(double worstError, bool isFlagged)
+    {
+        const bool failed = worstError > 0.05;
+        ++frames;
+        failures += failed;
+        flagged += isFlagged;
+        failuresFlagged += failed && isFlagged;
+        falseAlarms += !failed && isFlagged;
+        if (!isFlagged)
+            worstUnflagged = std::max(worstUnflagged, worstError);
+    }
+    void add(const FlagCounts &o)
+    {
+        frames += o.frames;
+        failures += o.failures;
+        failuresFlagged += o.failuresFlagged;
+        flagged += o.flagged;
+        falseAlarms += o.falseAlarms;
+        worstUnflagged = std::max(worstUnflagged, o.worstUnflagged);
+    }
+};
+
+// The worst point's error of every tracked frame, per utterance, in fractions of the mouth width.
+std::vector<std::vector<double>> worstErrors(const Scenario &s, const std::vector<std::vector<TrackedFrame>> &tracks)
+{
+    std::vector<std::vector<double>> out(tracks.size());
+    for (std::size_t i = 0; i < tracks.size(); ++i) {
+        const auto &gt = s.trackedTruth(i);
+        for (std::size_t k = 0; k < gt.size(); ++k) {
+            Errors frame;
+            addErrors(frame, tracks[i][k].shape, gt[k]);
+            out[i].push_back(frame.quantile(1.0));
+        }
+    }
+    return out;
+}
+
 } // namespace
 
 TEST(AamTracking, SampleCorpusUnseenUtterancesWithinTwoPercentOfMouthWidth)
 {
-    dvtest::TempDir dir;
-    sample::SampleCorpusOptions o;
-    o.outDir = dir / "corpus";
-    o.sentences = 14;
-    o.seed = 21;
-    o.speech = sample::SpeechSource::Shipped;
-    const sample::SampleCorpusSummary corpus = sample::generateSampleCorpus(o);
-    std::vector<std::vector<std::array<sample::Point2, 34>>> truth;
-    for (const std::string &name : corpus.names)
-        truth.push_back(sample::readLandmarksCsv(o.outDir / (name + ".landmarks.csv")));
-
-    // Build from 30 frames of the first 8 utterances.
-    const int trainingUtterances = 8;
-    std::vector<std::vector<std::array<sample::Point2, 34>>> trainTruth(truth.begin(), truth.begin() + trainingUtterances);
-    std::vector<TrainingFrame> frames;
-    for (const auto &[u, k] : spreadFrames(trainTruth, 30)) {
-        VideoReader video(o.outDir / (corpus.names[std::size_t(u)] + ".mp4"));
-        frames.push_back({video.frame(k), toShape(truth[std::size_t(u)][std::size_t(k)])});
-    }
-    const AamModel model = AamModel::build(LandmarkScheme::lipsAndJaw34(), frames, {});
+    const Scenario scenario(21);
+    const AamModel &model = scenario.model;
+    const std::vector<TrackInput> &inputs = scenario.inputs;
     std::printf("model: %s\n", model.summary().c_str());
-
-    // Track the other utterances from the first annotated frame (of another utterance).
-    std::vector<TrackInput> inputs;
-    for (std::size_t u = trainingUtterances; u < corpus.names.size(); ++u)
-        inputs.push_back({o.outDir / (corpus.names[u] + ".mp4"), {}, frames.front().shape});
     TrackSummary summary;
     const auto tracks = trackVideos(model, inputs, {}, {}, &summary);
     std::printf("tracking: %s\n", summary.briefReport().c_str());
 
     Errors aam, lk;
     for (std::size_t i = 0; i < inputs.size(); ++i) {
-        const auto &gt = truth[trainingUtterances + i];
+        const auto &gt = scenario.trackedTruth(i);
         ASSERT_EQ(tracks[i].size(), gt.size());
         for (std::size_t k = 0; k < gt.size(); ++k)
             addErrors(aam, tracks[i][k].shape, gt[k]);
@@ -162,7 +227,7 @@ TEST(AamTracking, SampleCorpusUnseenUtterancesWithinTwoPercentOfMouthWidth)
             const Image img = video.frame(std::int64_t(k));
             cv::Mat rgb(img.height, img.width, CV_8UC3, const_cast<std::uint8_t *>(img.pixels.data())), big;
             cv::resize(rgb, big, cv::Size(), 2, 2, cv::INTER_NEAREST);
-            const auto &gt = truth[trainingUtterances][k];
+            const auto &gt = scenario.trackedTruth(0)[k];
             for (std::size_t p = 0; p < 34; ++p) {
                 cv::circle(big, cv::Point(int(gt[p].x * 2), int(gt[p].y * 2)), 2, cv::Scalar(0, 255, 0), -1);
                 cv::circle(big, cv::Point(int(tracks[0][k].shape[p].x * 2), int(tracks[0][k].shape[p].y * 2)), 2,
@@ -182,29 +247,16 @@ TEST(AamTracking, SampleCorpusUnseenUtterancesWithinTwoPercentOfMouthWidth)
                         tracks[0][k].flagged ? " flagged" : "", tracks[0][k].reinitialised ? " reinit" : "");
         }
     }
-    // The flags: a frame whose worst point is off by more than 5% of the mouth width is a
-    // failed fit; how many of those are flagged, and how many flags are false alarms.
-    int frameCount = 0, failures = 0, failuresFlagged = 0, flagged = 0, falseAlarms = 0;
-    double worstUnflagged = 0;
-    for (std::size_t i = 0; i < tracks.size(); ++i) {
-        const auto &gt = truth[trainingUtterances + i];
-        for (std::size_t k = 0; k < gt.size(); ++k) {
-            Errors frame;
-            addErrors(frame, tracks[i][k].shape, gt[k]);
-            const double worst = frame.quantile(1.0);
-            const bool failed = worst > 0.05;
-            ++frameCount;
-            failures += failed;
-            flagged += tracks[i][k].flagged;
-            failuresFlagged += failed && tracks[i][k].flagged;
-            falseAlarms += !failed && tracks[i][k].flagged;
-            if (!tracks[i][k].flagged)
-                worstUnflagged = std::max(worstUnflagged, worst);
-        }
-    }
+    // The flags: how many failed fits are flagged, and how many flags are false alarms.
+    FlagCounts flags;
+    const auto worst = worstErrors(scenario, tracks);
+    for (std::size_t i = 0; i < tracks.size(); ++i)
+        for (std::size_t k = 0; k < worst[i].size(); ++k)
+            flags.add(worst[i][k], tracks[i][k].flagged);
     std::printf("flags: %d of %d frames flagged; %d frames failed (worst point > 5%% of the mouth width), %d of them "
                 "flagged; %d false alarms; worst unflagged frame %.2f%%\n",
-                flagged, frameCount, failures, failuresFlagged, falseAlarms, 100 * worstUnflagged);
+                flags.flagged, flags.frames, flags.failures, flags.failuresFlagged, flags.falseAlarms,
+                100 * flags.worstUnflagged);
 
     const double median = aam.quantile(0.5), p95 = aam.quantile(0.95);
     std::printf("AAM point error, %% of mouth width: median %.2f%%, 95th percentile %.2f%% (%zu points)\n",
@@ -213,7 +265,73 @@ TEST(AamTracking, SampleCorpusUnseenUtterancesWithinTwoPercentOfMouthWidth)
                 100 * lk.quantile(0.95));
     EXPECT_LT(median, 0.02);
     EXPECT_LT(p95, 0.05);
-    // Flags a person can act on: every failure among them, and few enough to look at.
-    EXPECT_EQ(failuresFlagged, failures);
-    EXPECT_LT(flagged, frameCount / 10);
+    // Much better than tracking the points frame to frame (README: 0.31% against 4.46%,
+    // 1.45% against 53.5%): at most a fifth of Lucas-Kanade's error, typical and large.
+    EXPECT_LT(median, lk.quantile(0.5) / 5) << "the AAM is not much better than Lucas-Kanade";
+    EXPECT_LT(p95, lk.quantile(0.95) / 5) << "the AAM is not much better than Lucas-Kanade";
+    // Flags a person can act on: every failure among them, and few enough to look at. The
+    // flag factors were calibrated on other seeds (CalibrateFlagFactors below), so this
+    // seed checks them.
+    EXPECT_EQ(flags.failuresFlagged, flags.failures);
+    EXPECT_LT(flags.flagged, flags.frames / 10);
+}
+
+// Not run by ctest (it takes minutes): how the tracker's flag factors were chosen, on seeds
+// other than test_tracking's 21. For each seed, tracks as the test does with the model's
+// leave-one-out threshold factor (1.5 in AamModel::build; varied here through
+// TrackOptions::residualFactor, which re-initialisation uses too) and then flags the
+// tracked frames for each outlier factor (TrackOptions::outlierMads), and reports the
+// recall of failed fits (worst point > 5% of the mouth width) and the share of frames
+// flagged. Run: test_tracking --gtest_also_run_disabled_tests --gtest_filter=*Calibrate*
+// (DV_CALIBRATION_SEEDS=1,2,3 to choose the seeds).
+TEST(AamTracking, DISABLED_CalibrateFlagFactors)
+{
+    std::vector<std::uint64_t> seeds{1, 2, 3, 4, 5, 6, 7, 8};
+    if (const char *list = std::getenv("DV_CALIBRATION_SEEDS")) {
+        seeds.clear();
+        for (const char *p = list; *p;) {
+            char *end = nullptr;
+            seeds.push_back(std::strtoull(p, &end, 10));
+            p = *end ? end + 1 : end;
+        }
+    }
+    const std::vector<double> thresholdFactors{1.0, 1.25, 1.5, 2.0};
+    const std::vector<double> outlierFactors{1.5, 2.0, 2.5, 3.0, 4.0};
+    constexpr double kBuiltIn = 1.5; // AamModel::build's leave-one-out threshold factor
+    std::map<std::pair<double, double>, FlagCounts> pooled;
+    for (std::uint64_t seed : seeds) {
+        ASSERT_NE(seed, 21u) << "seed 21 is what test_tracking checks the factors on";
+        const Scenario scenario(seed);
+        for (double t : thresholdFactors) {
+            TrackOptions options;
+            options.residualFactor = t / kBuiltIn;
+            const auto tracks = trackVideos(scenario.model, scenario.inputs, options);
+            const auto worst = worstErrors(scenario, tracks);
+            const double threshold = scenario.model.residualThreshold() * options.residualFactor;
+            for (double m : outlierFactors) {
+                FlagCounts counts;
+                for (std::size_t i = 0; i < tracks.size(); ++i) {
+                    std::vector<double> residuals;
+                    for (const TrackedFrame &f : tracks[i])
+                        residuals.push_back(f.residual);
+                    const double bound = residualFlagBound(residuals, threshold, m);
+                    for (std::size_t k = 0; k < tracks[i].size(); ++k)
+                        counts.add(worst[i][k], tracks[i][k].implausible || tracks[i][k].residual > bound);
+                }
+                std::printf("seed %2llu  threshold x%.2f  outlier %.1f MADs: %2d of %2d failures flagged, %3d of %d "
+                            "frames flagged (%.1f%%), worst unflagged %.2f%%\n",
+                            static_cast<unsigned long long>(seed), t, m, counts.failuresFlagged, counts.failures,
+                            counts.flagged, counts.frames, 100.0 * counts.flagged / counts.frames,
+                            100 * counts.worstUnflagged);
+                pooled[{t, m}].add(counts);
+            }
+        }
+    }
+    std::printf("pooled over %zu seeds:\n", seeds.size());
+    for (const auto &[factors, c] : pooled)
+        std::printf("  threshold x%.2f  outlier %.1f MADs: recall %d/%d = %.1f%%, flagged %.1f%% of %d frames, "
+                    "worst unflagged %.2f%%\n",
+                    factors.first, factors.second, c.failuresFlagged, c.failures,
+                    c.failures ? 100.0 * c.failuresFlagged / c.failures : 100.0, 100.0 * c.flagged / c.frames,
+                    c.frames, 100 * c.worstUnflagged);
 }
