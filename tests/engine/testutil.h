@@ -95,10 +95,10 @@ inline std::map<std::string, std::string> ffprobeVideoStream(const std::filesyst
 // Skips the current test for a missing input (`reason` streams into the message); ctest
 // reports the test as skipped (tests/engine/gtestmain.cpp). In CI, where the input must be
 // there, the test fails instead. Use inside a TEST body, like GTEST_SKIP().
-#define DV_SKIP_OR_FAIL_IN_CI(reason)                                                                             \
-    do {                                                                                                          \
-        if (::dvtest::inCi())                                                                                     \
-            GTEST_FAIL() << reason << " (CI=true: this input must be present in CI)";                             \
-        else                                                                                                      \
-            GTEST_SKIP() << reason;                                                                               \
+#define DV_SKIP_OR_FAIL_IN_CI(reason)                                                                                  \
+    do {                                                                                                               \
+        if (::dvtest::inCi())                                                                                          \
+            GTEST_FAIL() << reason << " (CI=true: this input must be present in CI)";                                  \
+        else                                                                                                           \
+            GTEST_SKIP() << reason;                                                                                    \
     } while (false)

@@ -421,9 +421,14 @@ AamModel AamModel::build(const LandmarkScheme &scheme, const std::vector<Trainin
     }
     std::sort(residuals.begin(), residuals.end());
     const double median = residuals[residuals.size() / 2];
-    // 1.5 times the 90th percentile: on the sample corpus (test_tracking) this flags every
-    // failed fit and about 6% of the frames; 1.0 flags half of them, 2.0 misses failures.
-    const double kThresholdFactor = 1.5;
+    // Twice the 90th percentile, calibrated with the tracker's outlier factor on sample
+    // corpora of seeds 1-16 (test_tracking's CalibrateFlagFactors; test_tracking checks it
+    // on seed 21): over 7933 tracked frames with 87 failed fits (a point off by more than
+    // 5% of the mouth width), 2.0 flags 39% of the failures and 2.9% of the frames (at most
+    // 8.2% in any corpus), every frame off by more than 9% among them; 1.5 (with the
+    // previous 2.5 MADs) flagged 34% and 5.1%, 1.75 flags 48% and 8.6% but up to 21% of a
+    // corpus. The residual does not tell most fits 5-9% off from good ones.
+    const double kThresholdFactor = 2.0;
     d->residualThreshold = kThresholdFactor * std::max(median, residuals[std::size_t(0.9 * double(residuals.size() - 1))]);
     reportProgress(progress, 1.0, "done");
     return model;

@@ -30,7 +30,7 @@ struct TrackOptions
     double shapeSigma = 3.5;     // flag when a shape parameter leaves this many standard deviations
     double maxJump = 0.25;       // flag when the points move on average more than this fraction
                                  // of the mouth width from one frame to the next
-    double outlierMads = 2.5;    // see above; 0 flags every residual above the model's threshold
+    double outlierMads = 1.0;    // see above; 0 flags every residual above the model's threshold
     int threads = 0;             // for trackVideos: 0 = one per core
 
     bool isValid(std::string *error) const;
@@ -69,8 +69,11 @@ struct TrackInput
 // The residual above which a tracked frame of an utterance is flagged: `modelThreshold`,
 // raised to median + `outlierMads` scaled median absolute deviations of the utterance's
 // residuals (of its fitted, not annotated, frames) when the median itself is within the
-// threshold (Leys et al. 2013 recommend 2.5 for outliers). When the median is above it,
-// the utterance fits badly as a whole and the model's threshold alone applies.
+// threshold. When the median is above it, the utterance fits badly as a whole and the
+// model's threshold alone applies. The default 1 was calibrated with the model's threshold
+// (see AamModel::build) on sample corpora of seeds 1-16: with that threshold, 0, 0.5 and 1
+// MADs flag the same frames (39% of the failed fits, 2.9% of the frames), 1.5 MADs fewer
+// failures (34%), 2.5 MADs (Leys et al. 2013's general recommendation) 28%.
 double residualFlagBound(std::vector<double> residuals, double modelThreshold, double outlierMads);
 
 // Tracks one video. Throws dv::Error when the video cannot be read, Cancelled on request.
