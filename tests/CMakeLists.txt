@@ -6,16 +6,30 @@ find_package(GTest REQUIRED)
 set(DV_TESTS_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 set(DV_TEST_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
 
-# dv_add_engine_test(<name> SOURCES ... [LABELS ...])
+# dv_add_engine_test(<name> SOURCES ... [LABELS ...] [OWN_ENTRY <gtest filter>...])
+# A program whose tests skip (GTEST_SKIP) and none fail exits 77, which ctest reports as
+# skipped, not passed (gtestmain.cpp). OWN_ENTRY gives the tests a filter matches their own
+# ctest entry, <name>:<filter>, so that one of them skipping does not mark the whole
+# program skipped.
 function(dv_add_engine_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LABELS" ${ARGN})
-  add_executable(${name} ${ARG_SOURCES})
-  target_link_libraries(${name} PRIVATE dv::engine dv::warnings dv::sanitizers GTest::gtest GTest::gtest_main)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LABELS;OWN_ENTRY" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES} ${DV_TESTS_DIR}/engine/gtestmain.cpp)
+  target_link_libraries(${name} PRIVATE dv::engine dv::warnings dv::sanitizers GTest::gtest)
   target_compile_definitions(${name} PRIVATE DV_TEST_DATA_DIR="${DV_TEST_DATA_DIR}")
   # White-box tests may include a module's internal headers ("aam/pca.h").
   target_include_directories(${name} PRIVATE ${DV_TESTS_DIR}/engine ${PROJECT_SOURCE_DIR}/engine/src)
-  add_test(NAME ${name} COMMAND ${name})
-  set_tests_properties(${name} PROPERTIES LABELS "engine;${ARG_LABELS}")
+  if(ARG_OWN_ENTRY)
+    list(JOIN ARG_OWN_ENTRY ":" excluded)
+    add_test(NAME ${name} COMMAND ${name} --gtest_filter=-${excluded})
+  else()
+    add_test(NAME ${name} COMMAND ${name})
+  endif()
+  set(entries ${name})
+  foreach(filter IN LISTS ARG_OWN_ENTRY)
+    add_test(NAME ${name}:${filter} COMMAND ${name} --gtest_filter=${filter})
+    list(APPEND entries ${name}:${filter})
+  endforeach()
+  set_tests_properties(${entries} PROPERTIES LABELS "engine;${ARG_LABELS}" SKIP_RETURN_CODE 77)
 endfunction()
 
 add_subdirectory(engine)

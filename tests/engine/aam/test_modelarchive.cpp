@@ -114,4 +114,5 @@ TEST(ModelArchive, WrongDimensionsAreRefused)
     EXPECT_NE(errorOf(withRows(bytes, "shape modes", std::int64_t(1) << 50)).find("more than the bytes that are left"),
               std::string::npos);
     EXPECT_NE(errorOf("not a model").find("not a DV Studio model archive"), std::string::npos);
+    EXPECT_NE(errorOf(std::string("DVAAM001\x03\0\0\0abc", 15)).find("built by an older DV Studio"), std::string::npos);
 }
