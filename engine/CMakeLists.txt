@@ -59,7 +59,7 @@ dv_add_engine_module(io
   USES core)
 
 dv_add_engine_module(media
-  SOURCES src/media/audio.cpp src/media/video.cpp src/media/videowriter.cpp
+  SOURCES src/media/audio.cpp src/media/averror.h src/media/video.cpp src/media/videowriter.cpp
   USES core io
   PRIVATE_LIBS ${OpenCV_LIBS} PkgConfig::LIBAV)
 target_include_directories(dv_media SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -2,6 +2,7 @@
 
 #include "dv/core/error.h"
 #include "dv/io/textcodec.h"
+#include "averror.h"
 
 #include <algorithm>
 #include <array>
@@ -22,12 +23,7 @@ namespace dv {
 
 namespace {
 
-std::string avError(int code)
-{
-    char buf[AV_ERROR_MAX_STRING_SIZE] = {};
-    av_strerror(code, buf, sizeof buf);
-    return buf;
-}
+using media::avError;
 
 struct FormatContext
 {

@@ -1,6 +1,7 @@
 #include "dv/media/video.h"
 
 #include "dv/core/error.h"
+#include "averror.h"
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
@@ -22,12 +23,7 @@ namespace dv {
 
 namespace {
 
-std::string avError(int code)
-{
-    char buf[AV_ERROR_MAX_STRING_SIZE] = {};
-    av_strerror(code, buf, sizeof buf);
-    return buf;
-}
+using media::avError;
 
 TimeBase fromRational(AVRational r)
 {

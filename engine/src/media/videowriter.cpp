@@ -1,6 +1,7 @@
 #include "dv/media/videowriter.h"
 
 #include "dv/core/error.h"
+#include "averror.h"
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
@@ -16,16 +17,7 @@ extern "C" {
 
 namespace dv {
 
-namespace {
-
-std::string avError(int code)
-{
-    char buf[AV_ERROR_MAX_STRING_SIZE] = {};
-    av_strerror(code, buf, sizeof buf);
-    return buf;
-}
-
-} // namespace
+using media::avError;
 
 bool VideoWriterOptions::isValid(std::string *why) const
 {

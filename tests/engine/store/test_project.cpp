@@ -47,6 +47,26 @@ Utterance makeUtterance(const std::string &name, int phones = 20)
     return u;
 }
 
+// The tables of project format 1 (DV Studio 0.1), as it wrote them: the migration tests
+// build old files from this, never from today's schema code.
+const std::string kVersionOneTables = R"sql(
+PRAGMA journal_mode = WAL;
+CREATE TABLE settings (key TEXT PRIMARY KEY, value TEXT NOT NULL);
+CREATE TABLE utterances (id INTEGER PRIMARY KEY, name TEXT NOT NULL UNIQUE, video_path TEXT NOT NULL DEFAULT '',
+  audio_path TEXT NOT NULL DEFAULT '', label_path TEXT NOT NULL DEFAULT '', fps_num INTEGER NOT NULL CHECK (fps_num > 0),
+  fps_den INTEGER NOT NULL CHECK (fps_den > 0), frame_count INTEGER NOT NULL DEFAULT 0, duration REAL NOT NULL DEFAULT 0,
+  width INTEGER NOT NULL DEFAULT 0, height INTEGER NOT NULL DEFAULT 0, transcript TEXT NOT NULL DEFAULT '',
+  synthetic INTEGER NOT NULL DEFAULT 0, imported_at TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%SZ', 'now')));
+CREATE TABLE tiers (id INTEGER PRIMARY KEY, utterance_id INTEGER NOT NULL REFERENCES utterances(id) ON DELETE CASCADE,
+  position INTEGER NOT NULL, name TEXT NOT NULL, kind INTEGER NOT NULL CHECK (kind IN (0, 1)), xmin REAL NOT NULL,
+  xmax REAL NOT NULL, UNIQUE (utterance_id, position));
+CREATE TABLE intervals (tier_id INTEGER NOT NULL REFERENCES tiers(id) ON DELETE CASCADE, idx INTEGER NOT NULL,
+  start REAL NOT NULL, "end" REAL NOT NULL, label TEXT NOT NULL, PRIMARY KEY (tier_id, idx)) WITHOUT ROWID;
+CREATE TABLE points (tier_id INTEGER NOT NULL REFERENCES tiers(id) ON DELETE CASCADE, idx INTEGER NOT NULL,
+  time REAL NOT NULL, mark TEXT NOT NULL, PRIMARY KEY (tier_id, idx)) WITHOUT ROWID;
+CREATE INDEX tiers_by_utterance ON tiers(utterance_id);
+)sql";
+
 std::string messageOf(const std::function<void()> &f)
 {
     try {
@@ -297,29 +317,14 @@ TEST(Project, MigratesAVersionOneProjectAndKeepsItsData)
     // A project as DV Studio 0.1 (format 1) wrote it.
     sqlite3 *db = nullptr;
     ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
-    const char *v1 = R"sql(
-PRAGMA journal_mode = WAL;
-CREATE TABLE settings (key TEXT PRIMARY KEY, value TEXT NOT NULL);
-CREATE TABLE utterances (id INTEGER PRIMARY KEY, name TEXT NOT NULL UNIQUE, video_path TEXT NOT NULL DEFAULT '',
-  audio_path TEXT NOT NULL DEFAULT '', label_path TEXT NOT NULL DEFAULT '', fps_num INTEGER NOT NULL CHECK (fps_num > 0),
-  fps_den INTEGER NOT NULL CHECK (fps_den > 0), frame_count INTEGER NOT NULL DEFAULT 0, duration REAL NOT NULL DEFAULT 0,
-  width INTEGER NOT NULL DEFAULT 0, height INTEGER NOT NULL DEFAULT 0, transcript TEXT NOT NULL DEFAULT '',
-  synthetic INTEGER NOT NULL DEFAULT 0, imported_at TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%SZ', 'now')));
-CREATE TABLE tiers (id INTEGER PRIMARY KEY, utterance_id INTEGER NOT NULL REFERENCES utterances(id) ON DELETE CASCADE,
-  position INTEGER NOT NULL, name TEXT NOT NULL, kind INTEGER NOT NULL CHECK (kind IN (0, 1)), xmin REAL NOT NULL,
-  xmax REAL NOT NULL, UNIQUE (utterance_id, position));
-CREATE TABLE intervals (tier_id INTEGER NOT NULL REFERENCES tiers(id) ON DELETE CASCADE, idx INTEGER NOT NULL,
-  start REAL NOT NULL, "end" REAL NOT NULL, label TEXT NOT NULL, PRIMARY KEY (tier_id, idx)) WITHOUT ROWID;
-CREATE TABLE points (tier_id INTEGER NOT NULL REFERENCES tiers(id) ON DELETE CASCADE, idx INTEGER NOT NULL,
-  time REAL NOT NULL, mark TEXT NOT NULL, PRIMARY KEY (tier_id, idx)) WITHOUT ROWID;
-CREATE INDEX tiers_by_utterance ON tiers(utterance_id);
+    const std::string v1 = kVersionOneTables + R"sql(
 INSERT INTO utterances(name, fps_num, fps_den, frame_count, duration) VALUES ('old', 25, 1, 50, 2.0);
 INSERT INTO tiers(utterance_id, position, name, kind, xmin, xmax) VALUES (1, 0, 'phones', 0, 0, 2);
 INSERT INTO intervals VALUES (1, 0, 0, 1, 'sil'), (1, 1, 1, 2, 'aa');
 PRAGMA application_id = 1146508112;
 PRAGMA user_version = 1;
 )sql";
-    ASSERT_EQ(sqlite3_exec(db, v1, nullptr, nullptr, nullptr), SQLITE_OK);
+    ASSERT_EQ(sqlite3_exec(db, v1.c_str(), nullptr, nullptr, nullptr), SQLITE_OK);
     sqlite3_close(db);
 
     // Read-only: refused, with what to do, and the file untouched.
@@ -391,22 +396,7 @@ void writeVersionTwoProject(const std::filesystem::path &path)
 {
     sqlite3 *db = nullptr;
     ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
-    const char *v2 = R"sql(
-PRAGMA journal_mode = WAL;
-CREATE TABLE settings (key TEXT PRIMARY KEY, value TEXT NOT NULL);
-CREATE TABLE utterances (id INTEGER PRIMARY KEY, name TEXT NOT NULL UNIQUE, video_path TEXT NOT NULL DEFAULT '',
-  audio_path TEXT NOT NULL DEFAULT '', label_path TEXT NOT NULL DEFAULT '', fps_num INTEGER NOT NULL CHECK (fps_num > 0),
-  fps_den INTEGER NOT NULL CHECK (fps_den > 0), frame_count INTEGER NOT NULL DEFAULT 0, duration REAL NOT NULL DEFAULT 0,
-  width INTEGER NOT NULL DEFAULT 0, height INTEGER NOT NULL DEFAULT 0, transcript TEXT NOT NULL DEFAULT '',
-  synthetic INTEGER NOT NULL DEFAULT 0, imported_at TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%SZ', 'now')));
-CREATE TABLE tiers (id INTEGER PRIMARY KEY, utterance_id INTEGER NOT NULL REFERENCES utterances(id) ON DELETE CASCADE,
-  position INTEGER NOT NULL, name TEXT NOT NULL, kind INTEGER NOT NULL CHECK (kind IN (0, 1)), xmin REAL NOT NULL,
-  xmax REAL NOT NULL, UNIQUE (utterance_id, position));
-CREATE TABLE intervals (tier_id INTEGER NOT NULL REFERENCES tiers(id) ON DELETE CASCADE, idx INTEGER NOT NULL,
-  start REAL NOT NULL, "end" REAL NOT NULL, label TEXT NOT NULL, PRIMARY KEY (tier_id, idx)) WITHOUT ROWID;
-CREATE TABLE points (tier_id INTEGER NOT NULL REFERENCES tiers(id) ON DELETE CASCADE, idx INTEGER NOT NULL,
-  time REAL NOT NULL, mark TEXT NOT NULL, PRIMARY KEY (tier_id, idx)) WITHOUT ROWID;
-CREATE INDEX tiers_by_utterance ON tiers(utterance_id);
+    const std::string v2 = kVersionOneTables + R"sql(
 CREATE TABLE landmarks (
     utterance_id INTEGER NOT NULL REFERENCES utterances(id) ON DELETE CASCADE,
     frame        INTEGER NOT NULL,
@@ -448,7 +438,7 @@ PRAGMA application_id = 1146508112;
 PRAGMA user_version = 2;
 )sql";
     char *err = nullptr;
-    ASSERT_EQ(sqlite3_exec(db, v2, nullptr, nullptr, &err), SQLITE_OK) << (err ? err : "");
+    ASSERT_EQ(sqlite3_exec(db, v2.c_str(), nullptr, nullptr, &err), SQLITE_OK) << (err ? err : "");
     sqlite3_close(db);
 }
 
