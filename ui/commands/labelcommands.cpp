@@ -19,15 +19,20 @@ EditTier::EditTier(ProjectDocument *document, std::int64_t utterance, int tierIn
 
 void EditTier::undo()
 {
-    mDocument->setTier(mUtterance, mTierIndex, mBefore);
+    // A failed undo leaves what is stored, and the document shows what is stored; the
+    // command, which no longer describes a step back, is dropped from the history (Qt
+    // deletes a command made obsolete in undo()). The document has said what failed.
+    if (!mDocument->setTier(mUtterance, mTierIndex, mBefore))
+        setObsolete(true);
 }
 
 void EditTier::redo()
 {
     const bool stored = mDocument->setTier(mUtterance, mTierIndex, mAfter);
-    if (mFirstRedo && !stored)
+    // A refused first redo leaves no step behind; a failed later redo drops the step, as
+    // in undo().
+    if (!stored)
         setObsolete(true);
-    mFirstRedo = false;
 }
 
 MoveBoundary::MoveBoundary(ProjectDocument *document, std::int64_t utterance, int tierIndex, int boundary, int drag,

@@ -29,7 +29,6 @@ protected:
     int mTierIndex;
     Tier mBefore;
     Tier mAfter;
-    bool mFirstRedo = true;
 };
 
 // Moving a boundary. The moves of one drag (same `drag` number) merge into one undo

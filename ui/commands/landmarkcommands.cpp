@@ -22,15 +22,20 @@ SetLandmarks::SetLandmarks(ProjectDocument *document, std::int64_t utterance, st
 
 void SetLandmarks::undo()
 {
-    mDocument->setLandmarks(mUtterance, mFrame, mBefore, mBeforeSource);
+    // A failed undo leaves what is stored, and the document shows what is stored; the
+    // command, which no longer describes a step back, is dropped from the history (Qt
+    // deletes a command made obsolete in undo()). The document has said what failed.
+    if (!mDocument->setLandmarks(mUtterance, mFrame, mBefore, mBeforeSource))
+        setObsolete(true);
 }
 
 void SetLandmarks::redo()
 {
     const bool stored = mDocument->setLandmarks(mUtterance, mFrame, mAfter, mAfterSource);
-    if (mFirstRedo && !stored)
+    // A refused first redo leaves no step behind; a failed later redo drops the step, as
+    // in undo().
+    if (!stored)
         setObsolete(true);
-    mFirstRedo = false;
 }
 
 MoveLandmarks::MoveLandmarks(ProjectDocument *document, std::int64_t utterance, std::int64_t frame, int drag,

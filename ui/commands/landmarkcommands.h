@@ -28,7 +28,6 @@ protected:
     std::int64_t mFrame;
     Shape2d mBefore, mAfter;
     std::string mBeforeSource, mAfterSource;
-    bool mFirstRedo = true;
 };
 
 // Moving points: the moves of one drag (or one run of arrow-key nudges, same `drag`

@@ -117,8 +117,42 @@ void ProjectDocument::setCurrentUtterance(std::int64_t id)
     emit selectionChanged();
 }
 
+bool ProjectDocument::refuseWhileBusy()
+{
+    if (!isBusy())
+        return false;
+    emit errorOccurred(tr("%1 is running: wait for it to finish, or cancel it, before editing.").arg(mJob));
+    return true;
+}
+
+TaskResult ProjectDocument::runJob(QWidget *parent, const QString &label,
+                                   const std::function<void(const ProgressCallback &)> &work, QString *error)
+{
+    if (isBusy()) {
+        if (error)
+            *error = tr("%1 is running already.").arg(mJob);
+        return TaskResult::Failed;
+    }
+    mJob = label;
+    while (mJob.endsWith(QLatin1Char('.')))
+        mJob.chop(1);
+    // Busy from the first moment, before the progress dialog shows (after 200 ms).
+    const bool undoWasActive = mUndoStack->isActive();
+    mUndoStack->setActive(false);
+    emit busyChanged(true);
+    const TaskResult result = runInBackground(parent, label, work, error);
+    mJob.clear();
+    mUndoStack->setActive(undoWasActive);
+    emit busyChanged(false);
+    return result;
+}
+
 bool ProjectDocument::setTier(std::int64_t id, int index, const Tier &tier)
 {
+    if (refuseWhileBusy()) {
+        emit tierChanged(id, index);
+        return false;
+    }
     Utterance *u = nullptr;
     if (const Utterance *loaded = utterance(id))
         u = &mLoaded.at(loaded->id);
@@ -128,6 +162,7 @@ bool ProjectDocument::setTier(std::int64_t id, int index, const Tier &tier)
         dv::CorpusStore(*mProject).setTier(id, index, tier);
     } catch (const Error &e) {
         emit errorOccurred(toQString(e.what()));
+        emit tierChanged(id, index);
         return false;
     }
     u->tiers.tiers[std::size_t(index)] = tier;
@@ -186,6 +221,11 @@ const LandmarkAnnotation *ProjectDocument::landmarks(std::int64_t utterance, std
 bool ProjectDocument::setLandmarks(std::int64_t utterance, std::int64_t frame, const Shape2d &points,
                                    const std::string &source)
 {
+    // A refused or failed write: the views go back to what is stored.
+    if (refuseWhileBusy()) {
+        emit landmarksChanged(utterance, frame);
+        return false;
+    }
     std::vector<LandmarkAnnotation> &list = const_cast<std::vector<LandmarkAnnotation> &>(landmarks(utterance));
     try {
         if (points.empty())
@@ -194,6 +234,7 @@ bool ProjectDocument::setLandmarks(std::int64_t utterance, std::int64_t frame, c
             dv::LandmarkStore(*mProject).setLandmarks(utterance, {frame, "lips-and-jaw-34", points, source});
     } catch (const Error &e) {
         emit errorOccurred(toQString(e.what()));
+        emit landmarksChanged(utterance, frame);
         return false;
     }
     auto it = std::find_if(list.begin(), list.end(), [&](const LandmarkAnnotation &a) { return a.frame == frame; });

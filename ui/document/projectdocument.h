@@ -13,6 +13,8 @@
 #include "dv/pipeline/projectreport.h"
 #include "dv/store/project.h"
 
+#include "dialogs/backgroundtask.h"
+
 #include <QObject>
 #include <QString>
 
@@ -96,6 +98,19 @@ public:
     // The newest model's track of an utterance (empty when not tracked).
     const std::vector<StoredTrackFrame> &track(std::int64_t utterance);
 
+    // ---- background jobs (one at a time)
+    // Runs `work` on a worker thread while a progress dialog offers Cancel (see
+    // runInBackground). From the first moment until the job ends the document is busy:
+    // every edit, undo and redo is refused with a message naming the job (the editors also
+    // disable their edit actions on busyChanged), so nothing the user does can interleave
+    // with the job's writes. Reads stay safe meanwhile: the project's connection is
+    // serialised. A second job while one runs is refused (TaskResult::Failed).
+    TaskResult runJob(QWidget *parent, const QString &label, const std::function<void(const ProgressCallback &)> &work,
+                      QString *error);
+    bool isBusy() const { return !mJob.isEmpty(); }
+    // The running job's label, or empty.
+    const QString &runningJob() const { return mJob; }
+
     // ---- selection
     const LabelSelection &selection() const { return mSelection; }
     void setSelection(const LabelSelection &selection);
@@ -106,6 +121,7 @@ public:
                                 const std::function<bool(double, std::string_view)> &progress);
 
 signals:
+    void busyChanged(bool busy);
     void utterancesChanged();
     void currentUtteranceChanged(std::int64_t id);
     void tierChanged(std::int64_t id, int tierIndex);
@@ -118,6 +134,8 @@ signals:
 private:
     explicit ProjectDocument(std::unique_ptr<Project> project);
     LabelSelection defaultSelection(std::int64_t id);
+    // True, after telling the user why, when a job is running.
+    bool refuseWhileBusy();
 
     std::unique_ptr<Project> mProject;
     QUndoStack *mUndoStack;
@@ -130,6 +148,7 @@ private:
     std::optional<pipeline::ProjectModel> mModel;
     bool mModelLoaded = false;
     QString mModelError;
+    QString mJob;
     std::map<std::int64_t, std::vector<StoredTrackFrame>> mTracks;
 };
 

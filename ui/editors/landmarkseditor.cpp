@@ -511,7 +511,7 @@ void LandmarksEditor::suggestFrames()
     QString error;
     std::vector<pipeline::FrameRef> refs;
     ProjectDocument *doc = mDocument;
-    const TaskResult r = runInBackground(mSplitter, tr("Looking for frames worth annotating..."),
+    const TaskResult r = mDocument->runJob(mSplitter, tr("Looking for frames worth annotating..."),
                                          [&](const ProgressCallback &progress) {
                                              refs = pipeline::suggestFrames(doc->project(), 20, 3, progress);
                                          },
@@ -537,7 +537,7 @@ void LandmarksEditor::track(const std::vector<std::int64_t> &utterances)
     QString error;
     aam::TrackSummary summary;
     ProjectDocument *doc = mDocument;
-    const TaskResult r = runInBackground(mSplitter, tr("Tracking..."),
+    const TaskResult r = mDocument->runJob(mSplitter, tr("Tracking..."),
                                          [&](const ProgressCallback &progress) {
                                              summary = doc->trackUtterances(utterances, progress);
                                          },

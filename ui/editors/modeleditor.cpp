@@ -313,7 +313,7 @@ bool ModelEditor::buildModel()
     o.levels = mLevels->value();
     QString error;
     ProjectDocument *doc = mDocument;
-    const TaskResult r = runInBackground(mSplitter, tr("Building the appearance model..."),
+    const TaskResult r = mDocument->runJob(mSplitter, tr("Building the appearance model..."),
                                          [&](const ProgressCallback &progress) { doc->buildModel(o, progress); }, &error);
     mDocument->modelsChanged();
     if (r == TaskResult::Failed) {

@@ -9,7 +9,9 @@ namespace dv::store {
 Database::Database(const std::string &path, Mode mode)
     : mPath(path)
 {
-    int flags = SQLITE_OPEN_NOMUTEX;
+    // Serialised: the GUI may read while a background job writes (ProjectDocument::runJob
+    // refuses edits meanwhile, so writes still come from one thread at a time).
+    int flags = SQLITE_OPEN_FULLMUTEX;
     switch (mode) {
     case Mode::ReadOnly:
         flags |= SQLITE_OPEN_READONLY;

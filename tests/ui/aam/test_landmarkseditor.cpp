@@ -4,9 +4,11 @@
 
 #include "document/projectdocument.h"
 #include "dv/aam/landmarkstore.h"
+#include "dv/aam/trackstore.h"
 #include "dv/pipeline/aamworkflow.h"
 #include "dv/plugin/pluginmanager.h"
 #include "dv/sample/samplecorpus.h"
+#include "dv/store/corpusstore.h"
 #include "dv/store/importer.h"
 #include "dv/store/modelstore.h"
 #include "dv/store/project.h"
@@ -21,10 +23,14 @@
 #include "widgets/residualplot.h"
 
 #include <QListWidget>
+#include <QProgressDialog>
 #include <QPushButton>
 #include <QSlider>
+#include <QStatusBar>
 #include <QTableView>
 #include <QTest>
+#include <QTimer>
+#include <QUndoGroup>
 #include <QUndoStack>
 
 using namespace dv;
@@ -41,6 +47,7 @@ private slots:
     void rubberBandMovesPointsTogether();
     void buildModelAndTheExplorerFollowsTheSliders();
     void aDamagedModelIsRefusedInTheModelEditor();
+    void editsAreRefusedWhileTrackingRunsAndCancelKeepsTheProject();
     void trackingChangesTheStatusColumn();
     void oneClickInTheFramesListGoesToTheFrame();
 
@@ -239,6 +246,72 @@ void test_LandmarksEditor::aDamagedModelIsRefusedInTheModelEditor()
     // Remove it again for the tests that follow.
     mWindow.reset();
     ModelStore(*Project::open(mPath.toStdString())).removeModel(damaged);
+}
+
+void test_LandmarksEditor::editsAreRefusedWhileTrackingRunsAndCancelKeepsTheProject()
+{
+    ProjectDocument *doc = mWindow->document();
+    QVERIFY(doc->model());
+    const LandmarkAnnotation before = stored(mFrame);
+    const int steps = doc->undoStack()->count();
+    QStringList errors;
+    connect(doc, &ProjectDocument::errorOccurred, this, [&](const QString &m) { errors << m; });
+    bool busyMeanwhile = false, undoMeanwhile = true;
+    LandmarkAnnotation during;
+    // Runs inside the job's event loop, at its first turn: the job has just started.
+    auto duringJob = [&] {
+        busyMeanwhile = doc->isBusy();
+        undoMeanwhile = mWindow->findChild<QUndoGroup *>() ? mWindow->findChild<QUndoGroup *>()->canUndo() : true;
+        // Drag the right mouth corner with the mouse, as in the drag test.
+        const QPoint from = pointOnScreen(20), to = from + QPoint(24, -9);
+        QTest::mousePress(mView, Qt::LeftButton, {}, from);
+        QTest::mouseMove(mView, from + QPoint(12, -4));
+        QTest::mouseMove(mView, to);
+        QTest::mouseRelease(mView, Qt::LeftButton, {}, to);
+        during = stored(mFrame);
+        auto *progress = mWindow->findChild<QProgressDialog *>(QStringLiteral("backgroundTaskProgress"));
+        QVERIFY(progress);
+        progress->cancel();
+    };
+    const auto started = connect(doc, &ProjectDocument::busyChanged, this, [&](bool busy) {
+        if (busy)
+            QTimer::singleShot(0, this, duringJob);
+    });
+    mView->setFocus();
+    QTest::keyClick(mView, Qt::Key_T, Qt::ControlModifier | Qt::ShiftModifier); // Track All
+    disconnect(started);
+    QVERIFY(busyMeanwhile);
+    QVERIFY(!undoMeanwhile);
+    QVERIFY2(!errors.isEmpty() && errors.front().startsWith(QStringLiteral("Tracking is running")),
+             qPrintable(errors.join(QLatin1Char('|'))));
+    // The drag was refused: nothing stored, no undo step, and the view shows what is stored.
+    QCOMPARE(during.points, before.points);
+    QCOMPARE(stored(mFrame).points, before.points);
+    QCOMPARE(doc->undoStack()->count(), steps);
+    QCOMPARE(mView->shape(), before.points);
+    QVERIFY(!doc->isBusy());
+    QVERIFY2(mWindow->statusBar()->currentMessage().contains(QStringLiteral("cancelled")),
+             qPrintable(mWindow->statusBar()->currentMessage()));
+    // The project is consistent: each utterance has a whole track or none.
+    auto reader = Project::open(mPath.toStdString(), OpenMode::ReadOnly);
+    QCOMPARE(reader->integrityCheck(), std::string("ok"));
+    const auto model = ModelStore(*reader).newestModel("aam");
+    QVERIFY(model);
+    int whole = 0;
+    for (const UtteranceSummary &u : CorpusStore(*reader).utterances()) {
+        const auto track = TrackStore(*reader).track(u.id, model->id);
+        QVERIFY2(track.empty() || std::int64_t(track.size()) == u.frameCount, qPrintable(QString::number(track.size())));
+        whole += !track.empty();
+    }
+    QVERIFY2(whole < 4, "cancelled before every utterance was tracked");
+    // And editing works again.
+    const QPoint from = pointOnScreen(20);
+    QTest::mousePress(mView, Qt::LeftButton, {}, from);
+    QTest::mouseMove(mView, from + QPoint(10, 0));
+    QTest::mouseRelease(mView, Qt::LeftButton, {}, from + QPoint(10, 0));
+    QVERIFY(stored(mFrame).points[20].x > before.points[20].x);
+    QTest::keyClick(mView, Qt::Key_Z, Qt::ControlModifier);
+    QCOMPARE(stored(mFrame).points, before.points);
 }
 
 void test_LandmarksEditor::trackingChangesTheStatusColumn()

@@ -16,9 +16,10 @@
 // takes an exclusive advisory lock on the file for the lifetime of the Project, and a
 // second writer is refused with a dv::Error that says who holds it. Readers never block.
 //
-// Errors come back as dv::Error naming the project file. A Project and its stores are
-// not thread-safe: use them from one thread at a time (a background job opens its own
-// Project read-only, or takes its turn).
+// Errors come back as dv::Error naming the project file. The connection is serialised, so
+// a Project may be read from several threads at once (the studio's views while a
+// background job tracks); writes must come from one thread at a time, and a transaction
+// belongs to the thread that began it (the studio refuses edits while a job writes).
 
 #include "dv/store/moduleschema.h"
 
