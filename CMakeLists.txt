@@ -13,6 +13,9 @@ option(DV_BUILD_TESTS "Build the test programs and register them with CTest" ON)
 option(DV_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(DV_USE_CCACHE "Compile through ccache when it is installed" ON)
 set(DV_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. 'address;undefined' (empty: none)")
+set(DV_FUZZ_ENGINE "replay" CACHE STRING
+  "How the fuzz harnesses in tests/fuzz are linked: 'replay' (any compiler; each harness replays its corpus and regressions as a test) or 'libfuzzer' (clang with libFuzzer, for fuzzing)")
+set_property(CACHE DV_FUZZ_ENGINE PROPERTY STRINGS replay libfuzzer)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(GNUInstallDirs)

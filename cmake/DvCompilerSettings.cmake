@@ -35,6 +35,20 @@ target_compile_options(dv_warnings INTERFACE
 # dv::sanitizers: the sanitizers named in DV_SANITIZE, for the asan preset.
 add_library(dv_sanitizers INTERFACE)
 add_library(dv::sanitizers ALIAS dv_sanitizers)
+if(NOT DV_FUZZ_ENGINE MATCHES "^(replay|libfuzzer)$")
+  message(FATAL_ERROR "DV_FUZZ_ENGINE is '${DV_FUZZ_ENGINE}'; it must be 'replay' or 'libfuzzer'")
+endif()
+if(DV_FUZZ_ENGINE STREQUAL "libfuzzer")
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "DV_FUZZ_ENGINE=libfuzzer needs clang (CXX=clang++-14, with libfuzzer-14-dev)")
+  endif()
+  # Fuzzing always runs under ASan and UBSan; every target gets libFuzzer's coverage
+  # instrumentation, and a UBSan report aborts so that libFuzzer keeps the input.
+  if(NOT DV_SANITIZE)
+    set(DV_SANITIZE address undefined)
+  endif()
+  target_compile_options(dv_sanitizers INTERFACE -fsanitize=fuzzer-no-link -fno-sanitize-recover=undefined)
+endif()
 if(DV_SANITIZE)
   list(JOIN DV_SANITIZE "," _dv_san)
   target_compile_options(dv_sanitizers INTERFACE -fsanitize=${_dv_san} -fno-omit-frame-pointer)

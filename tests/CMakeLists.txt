@@ -19,6 +19,7 @@ function(dv_add_engine_test name)
 endfunction()
 
 add_subdirectory(engine)
+add_subdirectory(fuzz)
 
 if(DV_BUILD_GUI)
   add_subdirectory(ui)

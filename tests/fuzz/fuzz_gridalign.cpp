@@ -1,0 +1,18 @@
+// Fuzz harness: GRID corpus .align files, read as readLabelFile reads them: HTK-style
+// lines in units of 1/25000 s, one "words" tier. What parses is written back.
+
+#include "dv/io/segmentlabels.h"
+#include "fuzzutil.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size)
+{
+    using namespace dv::io;
+    dvfuzz::refusalIsFine([&] {
+        HtkReadOptions options;
+        options.unitsPerSecond = 25000;
+        options.tierName = "words";
+        const dv::Tier tier = parseHtkLab(dvfuzz::bytesOf(data, size), "fuzz.align", options);
+        (void)formatHtkLab(tier, 25000);
+    });
+    return 0;
+}

@@ -1,0 +1,34 @@
+#pragma once
+// Helpers shared by the fuzz harnesses.
+//
+// Every harness follows one rule: refusing bad input with a dv::Error is the right answer
+// and is swallowed here; any other exception escapes LLVMFuzzerTestOneInput, where libFuzzer
+// (an uncaught exception aborts) and replay_main.cpp (reports it) both count it a finding.
+
+#include "dv/core/error.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <string_view>
+
+// The harness's entry point, as libFuzzer and replay_main.cpp call it.
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size);
+
+namespace dvfuzz {
+
+inline std::string_view bytesOf(const std::uint8_t *data, std::size_t size)
+{
+    return size == 0 ? std::string_view() : std::string_view(reinterpret_cast<const char *>(data), size);
+}
+
+// Runs `f`; a dv::Error is the expected refusal of bad input.
+template<class F>
+void refusalIsFine(F &&f)
+{
+    try {
+        f();
+    } catch (const dv::Error &) {
+    }
+}
+
+} // namespace dvfuzz

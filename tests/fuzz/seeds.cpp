@@ -1,0 +1,163 @@
+// Writes the generated part of the fuzz seed corpora:
+//   dv_fuzz_seeds <tests/fuzz/corpus>
+// Label files in every format are made from the real TextGrids in tests/data/real (the
+// real files themselves are copied into the corpora as they are); .pts files, a small
+// appearance model and a small project come from the sample-corpus generator. Run it again
+// after a format changes and commit what changed.
+
+#include "dv/aam/aammodel.h"
+#include "dv/aam/landmarkscheme.h"
+#include "dv/aam/pts.h"
+#include "dv/io/segmentlabels.h"
+#include "dv/io/textgrid.h"
+#include "dv/sample/mouthmodel.h"
+#include "dv/sample/renderer.h"
+#include "dv/sample/samplecorpus.h"
+#include "dv/store/project.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path gOut;
+
+void put(const std::string &harness, const std::string &name, const std::string &bytes)
+{
+    const fs::path dir = gOut / harness;
+    fs::create_directories(dir);
+    std::ofstream out(dir / name, std::ios::binary);
+    out.write(bytes.data(), std::streamsize(bytes.size()));
+    std::printf("%s/%s: %zu bytes\n", harness.c_str(), name.c_str(), bytes.size());
+}
+
+std::string readAll(const fs::path &path)
+{
+    std::ifstream in(path, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+void labelSeeds()
+{
+    const fs::path real = fs::path(DV_TEST_DATA_DIR) / "real" / "labels";
+    int n = 0;
+    for (const char *name : {"praatio-mary.TextGrid", "mfa-61-70968-0000.TextGrid"}) {
+        const dv::TierSet tiers = dv::io::parseTextGrid(readAll(real / name), name);
+        const std::string stem = "gen" + std::to_string(++n);
+        using namespace dv::io;
+        put("textgrid", stem + "-short.TextGrid", formatTextGrid(tiers, {TextGridFormat::Short, TextGridEncoding::Utf8}));
+        put("textgrid", stem + "-utf16be.TextGrid", formatTextGrid(tiers, {TextGridFormat::Long, TextGridEncoding::Utf16BE}));
+        std::vector<MlfEntry> mlf;
+        for (const dv::Tier &t : tiers.tiers) {
+            // Sentence tiers hold labels with spaces, which the line formats cannot carry.
+            if (!t.isInterval() || !(dv::isWordsTierName(t.name) || dv::isPhonesTierName(t.name)))
+                continue;
+            const std::string kind = dv::isWordsTierName(t.name) ? "words" : "phones";
+            put("timit", stem + "-" + kind + ".phn", formatTimit(t));
+            put("htklab", stem + "-" + kind + ".lab", formatHtkLab(t));
+            put("gridalign", stem + "-" + kind + ".align", formatHtkLab(t, 25000));
+            put("festival", stem + "-" + kind + ".segs", formatFestivalSegs(t));
+            mlf.push_back({"*/" + stem + kind + ".lab", stem + kind, t});
+        }
+        put("htkmlf", stem + ".mlf", formatHtkMlf(mlf));
+    }
+}
+
+// Sample-corpus frames with their true landmarks, as the AAM tests make them.
+std::vector<dv::aam::TrainingFrame> trainingFrames(int count)
+{
+    const auto layout = dv::sample::FrameLayout::forSize(320, 240);
+    const dv::sample::MouthRenderer renderer(layout, 5);
+    const auto plans = dv::sample::planUtterances(6, 4);
+    std::vector<dv::aam::TrainingFrame> frames;
+    for (int i = 0; i < count; ++i) {
+        const auto &plan = plans[std::size_t(i % 6)];
+        const auto m = dv::sample::simulate(plan, layout);
+        const std::size_t k = std::size_t((i / 6) * 13 + 5) % m.shapes.size();
+        frames.push_back({renderer.render(m.shapes[k], m.pose[k], m.lighting[k], k),
+                          dv::Shape2d(m.shapes[k].landmarks.begin(), m.shapes[k].landmarks.end())});
+    }
+    return frames;
+}
+
+dv::aam::AamModel smallModel(int levels)
+{
+    dv::aam::AamBuildOptions o;
+    o.levels = levels;
+    o.referenceWidth = 60;
+    o.combinedModes = 3;
+    return dv::aam::AamModel::build(dv::LandmarkScheme::lipsAndJaw34(), trainingFrames(30), o);
+}
+
+void ptsSeeds(const std::vector<dv::aam::TrainingFrame> &frames)
+{
+    put("pts", "lips34.pts", dv::aam::formatPts(frames[0].shape));
+    // An iBUG-68 layout (points on an ellipse), which readPtsForScheme maps.
+    dv::Shape2d ibug;
+    for (int i = 0; i < 68; ++i)
+        ibug.push_back({100 + 40 * std::cos(i * 0.0924), 80 + 30 * std::sin(i * 0.0924)});
+    put("pts", "ibug68.pts", dv::aam::formatPts(ibug));
+}
+
+void projectSeed(const dv::aam::AamModel &model, const std::vector<dv::aam::TrainingFrame> &frames)
+{
+    const fs::path tmp = fs::temp_directory_path() / "dv_fuzz_seeds.dvproj";
+    std::error_code ec;
+    fs::remove(tmp, ec);
+    {
+        auto project = dv::Project::create(tmp);
+        const fs::path real = fs::path(DV_TEST_DATA_DIR) / "real" / "labels" / "praatio-mary.TextGrid";
+        dv::Utterance u;
+        u.name = "mary";
+        u.labelPath = real.string();
+        u.tiers = dv::io::parseTextGrid(readAll(real), "mary.TextGrid");
+        u.duration = u.tiers.xmax;
+        u.frameCount = 5;
+        u.width = 160;
+        u.height = 120;
+        u.transcript = "mary";
+        const std::int64_t id = project->addUtterance(u);
+        std::vector<dv::LandmarkAnnotation> marks;
+        for (int f = 0; f < 3; ++f)
+            marks.push_back({f, model.schemeName(), frames[std::size_t(f)].shape, "manual"});
+        project->setLandmarks(id, marks);
+        dv::StoredModel stored;
+        stored.name = "small";
+        stored.kind = "aam";
+        stored.scheme = model.schemeName();
+        stored.summary = model.summary();
+        const std::int64_t mid = project->addModel(stored, model.serialize());
+        std::vector<dv::StoredTrackFrame> track;
+        for (int f = 0; f < 3; ++f)
+            track.push_back({f, frames[std::size_t(f)].shape, {0.5, -0.25, 0.125}, 1.5, f == 2, false, f == 0});
+        project->setTrack(id, mid, track);
+        project->setSetting("fuzz", "seed");
+    }
+    put("project", "small.dvproj", readAll(tmp));
+    fs::remove(tmp, ec);
+}
+
+} // namespace
+
+int main(int argc, char **argv)
+{
+    if (argc != 2) {
+        std::fprintf(stderr, "usage: dv_fuzz_seeds <tests/fuzz/corpus>\n");
+        return 2;
+    }
+    gOut = argv[1];
+    labelSeeds();
+    const auto frames = trainingFrames(12);
+    ptsSeeds(frames);
+    const dv::aam::AamModel one = smallModel(1);
+    put("aammodel", "small-1level.bin", one.serialize());
+    put("aammodel", "small-2levels.bin", smallModel(2).serialize());
+    projectSeed(one, frames);
+    return 0;
+}
