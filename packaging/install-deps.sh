@@ -4,6 +4,8 @@
 #
 #   packaging/install-deps.sh            everything (build, tests, main job)
 #   DV_DEPS_DRY_RUN=1 packaging/install-deps.sh   print the package list only
+#   DV_DEPS_FUZZ=1 packaging/install-deps.sh      also clang and libFuzzer, for fuzzing
+#                                                 (the `fuzz` preset; CI does not need them)
 set -eu
 
 PACKAGES="
@@ -20,6 +22,11 @@ PACKAGES="
   desktop-file-utils appstream file dpkg-dev
   gstreamer1.0-plugins-base gstreamer1.0-plugins-good
 "
+
+# Fuzzing only (tests/fuzz, CONTRIBUTING.md "Fuzzing"): opt in, not in the default list.
+if [ -n "${DV_DEPS_FUZZ:-}" ]; then
+  PACKAGES="$PACKAGES clang-14 libclang-rt-14-dev libfuzzer-14-dev"
+fi
 
 missing=""
 for p in $PACKAGES; do

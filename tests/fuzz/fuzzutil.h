@@ -9,6 +9,8 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <string_view>
 
 // The harness's entry point, as libFuzzer and replay_main.cpp call it.
@@ -21,13 +23,17 @@ inline std::string_view bytesOf(const std::uint8_t *data, std::size_t size)
     return size == 0 ? std::string_view() : std::string_view(reinterpret_cast<const char *>(data), size);
 }
 
-// Runs `f`; a dv::Error is the expected refusal of bad input.
+// Runs `f`; a dv::Error is the expected refusal of bad input. With DV_FUZZ_VERBOSE set
+// in the environment the refusal is printed, to check that it names the file and line.
 template<class F>
 void refusalIsFine(F &&f)
 {
     try {
         f();
-    } catch (const dv::Error &) {
+    } catch (const dv::Error &e) {
+        static const bool verbose = std::getenv("DV_FUZZ_VERBOSE") != nullptr;
+        if (verbose)
+            std::fprintf(stderr, "refused: %s\n", e.what());
     }
 }
 
