@@ -3,6 +3,7 @@
 #include "dv/core/error.h"
 #include "dv/io/textcodec.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -28,6 +29,9 @@ public:
         : mText(text)
         , mFile(fileName)
     { }
+
+    // Bytes not read yet.
+    std::size_t remaining() const { return mText.size() - mPos; }
 
     Token next()
     {
@@ -303,7 +307,10 @@ private:
     void readIntervals(Tier &t, long long n, const std::string &named)
     {
         std::vector<Interval> raw;
-        raw.reserve(std::size_t(n));
+        // The count comes from the file: reserve no more than the rest of the file can hold
+        // (three tokens of at least one byte per interval), so that a damaged count runs
+        // into the truncation message below instead of an enormous allocation.
+        raw.reserve(std::size_t(std::min<long long>(n, (long long)(mTok.remaining() / 3) + 1)));
         double previousEnd = t.xmin;
         for (long long i = 0; i < n; ++i) {
             const std::string which = "interval " + std::to_string(i + 1) + " of " + named;
