@@ -10,10 +10,11 @@
 
 set(DV_FUZZ_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 
-# Sanitizer reports must fail the test, not scroll past.
+# Sanitizer reports must fail the test, not scroll past; under ASan an allocation of more
+# than 2 GB (a size read from a damaged file) is a report too.
 set(DV_FUZZ_TEST_ENV
   "UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1"
-  "ASAN_OPTIONS=abort_on_error=1:halt_on_error=1:detect_leaks=1")
+  "ASAN_OPTIONS=abort_on_error=1:halt_on_error=1:detect_leaks=1:max_allocation_size_mb=2048:allocator_may_return_null=0")
 
 add_custom_target(fuzzers)
 
