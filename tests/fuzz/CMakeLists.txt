@@ -67,7 +67,9 @@ if(DV_BUILD_GUI OR DV_FUZZ_ENGINE STREQUAL "libfuzzer")
   endif()
 endif()
 
-# Writes the generated part of the seed corpora (see seeds.cpp); not a test.
+# Writes the generated part of the seed corpora (see seeds.cpp); not a test. It edits
+# projects with SQLite directly, to make damaged ones.
+find_package(SQLite3 REQUIRED)
 add_executable(dv_fuzz_seeds EXCLUDE_FROM_ALL seeds.cpp)
-target_link_libraries(dv_fuzz_seeds PRIVATE dv::engine dv::warnings)
+target_link_libraries(dv_fuzz_seeds PRIVATE dv::engine dv::warnings SQLite::SQLite3)
 target_compile_definitions(dv_fuzz_seeds PRIVATE DV_TEST_DATA_DIR="${DV_TEST_DATA_DIR}")

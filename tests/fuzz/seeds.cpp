@@ -15,11 +15,14 @@
 #include "dv/sample/samplecorpus.h"
 #include "dv/store/project.h"
 
+#include <sqlite3.h>
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace fs = std::filesystem;
@@ -132,7 +135,10 @@ void projectSeed(const dv::aam::AamModel &model, const std::vector<dv::aam::Trai
         stored.kind = "aam";
         stored.scheme = model.schemeName();
         stored.summary = model.summary();
-        const std::int64_t mid = project->addModel(stored, model.serialize());
+        // Placeholder data: reading a project never decodes the model (the aammodel harness
+        // does), and a small file fuzzes faster.
+        (void)model;
+        const std::int64_t mid = project->addModel(stored, "DVAAM placeholder model data");
         std::vector<dv::StoredTrackFrame> track;
         for (int f = 0; f < 3; ++f)
             track.push_back({f, frames[std::size_t(f)].shape, {0.5, -0.25, 0.125}, 1.5, f == 2, false, f == 0});
@@ -140,6 +146,35 @@ void projectSeed(const dv::aam::AamModel &model, const std::vector<dv::aam::Trai
         project->setSetting("fuzz", "seed");
     }
     put("project", "small.dvproj", readAll(tmp));
+
+    // Valid SQLite files holding values our own writer never stores: what a damaged or
+    // hand-edited project looks like once SQLite's page checks pass.
+    const std::pair<const char *, const char *> damaged[] = {
+        {"fps-zero", "UPDATE utterances SET fps_num = 0, fps_den = 0"},
+        {"fps-huge", "UPDATE utterances SET fps_num = 9223372036854775807, fps_den = -9223372036854775807"},
+        {"frames-negative", "UPDATE utterances SET frame_count = -5, duration = -1e308, width = -1, height = 4294967297"},
+        {"intervals-overlap", "UPDATE intervals SET start = 0.5, \"end\" = 0.25 WHERE idx = 2"},
+        {"intervals-inf", "UPDATE intervals SET start = -1e999, \"end\" = 1e999 WHERE idx = 1"},
+        {"tier-kind", "UPDATE tiers SET kind = 7, xmin = 5, xmax = -5"},
+        {"points-unordered", "UPDATE points SET time = 1e300 WHERE idx = 0"},
+        {"blobs-odd", "UPDATE landmarks SET points = x'0102030405'; UPDATE tracks SET params = x'01', points = x''"},
+        {"types-swapped", "UPDATE utterances SET name = x'00ff', fps_num = 'abc', duration = 'x'; UPDATE tiers SET name = x'c3'"},
+        {"orphans", "UPDATE tiers SET utterance_id = 99; UPDATE landmarks SET frame = -frame - 1"},
+    };
+    for (const auto &[name, sql] : damaged) {
+        fs::copy_file(tmp, tmp.string() + ".d", fs::copy_options::overwrite_existing);
+        sqlite3 *db = nullptr;
+        sqlite3_open((tmp.string() + ".d").c_str(), &db);
+        char *err = nullptr;
+        const std::string script = std::string("PRAGMA ignore_check_constraints = ON; PRAGMA foreign_keys = OFF; ")
+            + sql + "; PRAGMA journal_mode = DELETE;";
+        if (sqlite3_exec(db, script.c_str(), nullptr, nullptr, &err) != SQLITE_OK)
+            std::fprintf(stderr, "%s: %s\n", name, err ? err : "?");
+        sqlite3_free(err);
+        sqlite3_close(db);
+        put("project", std::string("damaged-") + name + ".dvproj", readAll(tmp.string() + ".d"));
+        fs::remove(tmp.string() + ".d", ec);
+    }
     fs::remove(tmp, ec);
 }
 
