@@ -1,8 +1,14 @@
 // Fuzz harness: project files opened read-only. The bytes are written to a scratch file
 // (one folder per process, under TMPDIR), opened with dv::Project::open(ReadOnly), and
-// everything a viewer reads is read: the summary, the utterances with their tiers, the
-// landmarks, the models and their data, and every track.
+// everything a viewer reads is read through the module stores: the project report (the
+// summary), the utterances with their tiers, the landmarks, the models and their data, and
+// every track.
 
+#include "dv/aam/landmarkstore.h"
+#include "dv/aam/trackstore.h"
+#include "dv/pipeline/projectreport.h"
+#include "dv/store/corpusstore.h"
+#include "dv/store/modelstore.h"
 #include "dv/store/project.h"
 #include "fuzzutil.h"
 
@@ -60,15 +66,20 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
     }
     dvfuzz::refusalIsFine([&] {
         const auto project = dv::Project::open(file, dv::OpenMode::ReadOnly);
-        (void)project->summary().briefReport();
-        const auto models = project->models();
+        (void)dv::pipeline::projectReport(*project).briefReport();
+        const dv::CorpusStore corpus(*project);
+        const dv::ModelStore modelStore(*project);
+        const dv::LandmarkStore landmarkStore(*project);
+        const dv::TrackStore trackStore(*project);
+        (void)corpus.summary().briefReport();
+        const auto models = modelStore.models();
         for (const dv::StoredModel &m : models)
-            (void)project->modelData(m.id);
-        for (const dv::UtteranceSummary &u : project->utterances()) {
-            dvfuzz::refusalIsFine([&] { (void)project->loadUtterance(u.id); });
-            dvfuzz::refusalIsFine([&] { (void)project->landmarks(u.id); });
+            dvfuzz::refusalIsFine([&] { (void)modelStore.modelData(m.id); });
+        for (const dv::UtteranceSummary &u : corpus.utterances()) {
+            dvfuzz::refusalIsFine([&] { (void)corpus.loadUtterance(u.id); });
+            dvfuzz::refusalIsFine([&] { (void)landmarkStore.landmarks(u.id); });
             for (const dv::StoredModel &m : models)
-                dvfuzz::refusalIsFine([&] { (void)project->track(u.id, m.id); });
+                dvfuzz::refusalIsFine([&] { (void)trackStore.track(u.id, m.id); });
         }
     });
     removeScratch(file);

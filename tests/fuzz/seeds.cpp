@@ -6,6 +6,8 @@
 // after a format changes and commit what changed.
 
 #include "dv/aam/aammodel.h"
+#include "dv/aam/landmarkstore.h"
+#include "dv/aam/trackstore.h"
 #include "dv/aam/landmarkscheme.h"
 #include "dv/aam/pts.h"
 #include "dv/io/segmentlabels.h"
@@ -13,6 +15,8 @@
 #include "dv/sample/mouthmodel.h"
 #include "dv/sample/renderer.h"
 #include "dv/sample/samplecorpus.h"
+#include "dv/store/corpusstore.h"
+#include "dv/store/modelstore.h"
 #include "dv/store/project.h"
 
 #include <sqlite3.h>
@@ -125,11 +129,11 @@ void projectSeed(const dv::aam::AamModel &model, const std::vector<dv::aam::Trai
         u.width = 160;
         u.height = 120;
         u.transcript = "mary";
-        const std::int64_t id = project->addUtterance(u);
+        const std::int64_t id = dv::CorpusStore(*project).addUtterance(u);
         std::vector<dv::LandmarkAnnotation> marks;
         for (int f = 0; f < 3; ++f)
             marks.push_back({f, model.schemeName(), frames[std::size_t(f)].shape, "manual"});
-        project->setLandmarks(id, marks);
+        dv::LandmarkStore(*project).setLandmarks(id, marks);
         dv::StoredModel stored;
         stored.name = "small";
         stored.kind = "aam";
@@ -138,11 +142,11 @@ void projectSeed(const dv::aam::AamModel &model, const std::vector<dv::aam::Trai
         // Placeholder data: reading a project never decodes the model (the aammodel harness
         // does), and a small file fuzzes faster.
         (void)model;
-        const std::int64_t mid = project->addModel(stored, "DVAAM placeholder model data");
+        const std::int64_t mid = dv::ModelStore(*project).addModel(stored, "DVAAM placeholder model data");
         std::vector<dv::StoredTrackFrame> track;
         for (int f = 0; f < 3; ++f)
             track.push_back({f, frames[std::size_t(f)].shape, {0.5, -0.25, 0.125}, 1.5, f == 2, false, f == 0});
-        project->setTrack(id, mid, track);
+        dv::TrackStore(*project).setTrack(id, mid, track);
         project->setSetting("fuzz", "seed");
     }
     put("project", "small.dvproj", readAll(tmp));
