@@ -111,13 +111,15 @@ Statement &Statement::bind(int index, double value)
 
 Statement &Statement::bind(int index, std::string_view value)
 {
-    sqlite3_bind_text(mStmt, index, value.data(), int(value.size()), SQLITE_TRANSIENT);
+    // An empty string_view may have no data; SQLite would bind that as NULL, not ''.
+    sqlite3_bind_text(mStmt, index, value.data() ? value.data() : "", int(value.size()), SQLITE_TRANSIENT);
     return *this;
 }
 
 Statement &Statement::bindBlob(int index, const void *data, std::size_t size)
 {
-    sqlite3_bind_blob64(mStmt, index, data, sqlite3_uint64(size), SQLITE_TRANSIENT);
+    // Likewise an empty blob without data: a zero-length blob, not NULL.
+    sqlite3_bind_blob64(mStmt, index, data ? data : "", sqlite3_uint64(size), SQLITE_TRANSIENT);
     return *this;
 }
 

@@ -370,6 +370,10 @@ TEST(Project, LandmarksModelsAndTracksRoundTrip)
     const auto mid = dv::ModelStore(*p).addModel(m, blob);
     EXPECT_EQ(dv::ModelStore(*p).modelData(mid), blob);
     EXPECT_EQ(dv::ModelStore(*p).newestModel("aam")->id, mid);
+    // Every kind when none is named (an empty name binds as '', not NULL).
+    EXPECT_EQ(dv::ModelStore(*p).count(), 1);
+    EXPECT_EQ(dv::ModelStore(*p).models().size(), 1u);
+    EXPECT_EQ(dv::ModelStore(*p).count("hmm"), 0);
     std::vector<dv::StoredTrackFrame> track;
     for (int k = 0; k < 20; ++k)
         track.push_back({k, shape, {0.5 * k, -1.0}, 0.1 * k, k == 7, k == 7, k == 5});
