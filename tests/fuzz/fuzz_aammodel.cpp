@@ -8,9 +8,11 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size)
 {
     dvfuzz::refusalIsFine([&] {
-        const dv::aam::AamModel model = dv::aam::AamModel::deserialize(dvfuzz::bytesOf(data, size));
+        const std::string_view bytes = dvfuzz::bytesOf(data, size);
+        const dv::aam::AamModel model = dv::aam::AamModel::deserialize(bytes);
         (void)model.summary();
-        (void)model.serialize();
+        // The archive is canonical: a model that loads stores again to the same bytes.
+        dvfuzz::require(model.serialize() == bytes, "a model that loads serialises to the bytes it came from");
     });
     return 0;
 }

@@ -8,7 +8,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
 {
     dvfuzz::refusalIsFine([&] {
         const dv::Tier tier = dv::io::parseTimit(dvfuzz::bytesOf(data, size), "fuzz.phn", 16000, "phones");
-        (void)dv::io::formatTimit(tier, 16000);
+        // What parses is written back and reads the same, to the sample.
+        const dv::Tier back = dv::io::parseTimit(dv::io::formatTimit(tier, 16000), "back.phn", 16000, "phones");
+        dvfuzz::require(dvfuzz::sameTier(tier, back, 0.5 / 16000), "a TIMIT file written back reads the same");
     });
     return 0;
 }

@@ -6,6 +6,9 @@
 // (an uncaught exception aborts) and replay_main.cpp (reports it) both count it a finding.
 
 #include "dv/core/error.h"
+#include "dv/core/tier.h"
+
+#include <cmath>
 
 #include <cstddef>
 #include <cstdint>
@@ -35,6 +38,32 @@ void refusalIsFine(F &&f)
         if (verbose)
             std::fprintf(stderr, "refused: %s\n", e.what());
     }
+}
+
+// A property every accepted input must have. A breach is a finding: it is printed and the
+// process aborts, as a crash would, for libFuzzer and for the replay tests alike.
+inline void require(bool ok, const char *what)
+{
+    if (!ok) {
+        std::fprintf(stderr, "fuzz property broken: %s\n", what);
+        std::abort();
+    }
+}
+
+// Same labels, and every time within `tolerance` seconds (a format's time resolution).
+inline bool sameTier(const dv::Tier &a, const dv::Tier &b, double tolerance)
+{
+    if (a.kind != b.kind || a.intervals.size() != b.intervals.size() || a.points.size() != b.points.size())
+        return false;
+    for (std::size_t i = 0; i < a.intervals.size(); ++i) {
+        const auto &x = a.intervals[i], &y = b.intervals[i];
+        if (x.label != y.label || std::abs(x.start - y.start) > tolerance || std::abs(x.end - y.end) > tolerance)
+            return false;
+    }
+    for (std::size_t i = 0; i < a.points.size(); ++i)
+        if (a.points[i].mark != b.points[i].mark || std::abs(a.points[i].time - b.points[i].time) > tolerance)
+            return false;
+    return true;
 }
 
 } // namespace dvfuzz
