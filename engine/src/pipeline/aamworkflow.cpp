@@ -54,13 +54,14 @@ std::vector<FrameRef> suggestFrames(Project &project, int count, int step, const
     std::vector<FrameRef> refs;
     std::vector<std::vector<double>> features;
     const auto utterances = CorpusStore(project).utterances();
+    const LandmarkStore landmarks(project);
     for (std::size_t u = 0; u < utterances.size(); ++u) {
         const UtteranceSummary &s = utterances[u];
         reportProgress(progress, double(u) / double(std::max<std::size_t>(1, utterances.size())), s.name);
         if (s.videoPath.empty())
             continue;
         std::set<std::int64_t> annotated;
-        for (const LandmarkAnnotation &a : LandmarkStore(project).landmarks(s.id))
+        for (const LandmarkAnnotation &a : landmarks.landmarks(s.id))
             annotated.insert(a.frame);
         VideoReader video(s.videoPath);
         for (std::int64_t k = 0; k < video.info().frameCount; k += std::max(1, step)) {
@@ -152,15 +153,17 @@ ProjectModel buildProjectModel(Project &project, const AamBuildOptions &options,
     const LandmarkScheme &scheme = LandmarkScheme::lipsAndJaw34();
     std::vector<TrainingFrame> frames;
     const auto utterances = CorpusStore(project).utterances();
+    const LandmarkStore landmarks(project);
+    const double annotatedFrames = double(std::max(1, landmarks.count()));
     for (const UtteranceSummary &s : utterances) {
-        const auto annotations = LandmarkStore(project).landmarks(s.id);
+        const auto annotations = landmarks.landmarks(s.id);
         if (annotations.empty())
             continue;
         if (s.videoPath.empty())
             throw Error(s.name + " has landmark annotations but no video");
         VideoReader video(s.videoPath);
         for (const LandmarkAnnotation &a : annotations) {
-            reportProgress(progress, 0.2 * double(frames.size()) / double(std::max(1, LandmarkStore(project).count())),
+            reportProgress(progress, 0.2 * double(frames.size()) / annotatedFrames,
                            "reading annotated frames");
             if (a.scheme != scheme.name())
                 throw Error(s.name + ", frame " + std::to_string(a.frame) + ": landmarks of the scheme " + a.scheme +
@@ -206,12 +209,13 @@ TrackSummary trackProject(Project &project, const ProjectModel &model, const std
                           const TrackOptions &options, const ProgressCallback &progress)
 {
     const auto utterances = CorpusStore(project).utterances();
+    const LandmarkStore landmarks(project);
     // Where to start utterances that have no annotation of their own: the annotation
     // nearest the mean mouth (the camera set-up is the same across a corpus).
     Shape2d fallback;
     double best = 1e300;
     for (const UtteranceSummary &s : utterances) {
-        for (const LandmarkAnnotation &a : LandmarkStore(project).landmarks(s.id)) {
+        for (const LandmarkAnnotation &a : landmarks.landmarks(s.id)) {
             Similarity pose;
             const auto p = model.model.shapeParams(a.points, &pose);
             double d = 0;
@@ -234,7 +238,7 @@ TrackSummary trackProject(Project &project, const ProjectModel &model, const std
             continue;
         TrackInput in;
         in.video = s.videoPath;
-        for (const LandmarkAnnotation &a : LandmarkStore(project).landmarks(s.id))
+        for (const LandmarkAnnotation &a : landmarks.landmarks(s.id))
             in.annotations[a.frame] = a.points;
         in.fallbackStart = fallback;
         inputs.push_back(std::move(in));
@@ -275,13 +279,14 @@ std::optional<TrackAccuracy> trackAccuracy(Project &project, const std::vector<s
     TrackAccuracy a;
     a.failure = failure;
     std::vector<double> errors;
+    const TrackStore tracks(project);
     for (const UtteranceSummary &s : CorpusStore(project).utterances()) {
         if (!which.empty() && std::find(which.begin(), which.end(), s.id) == which.end())
             continue;
         const auto truthFile = s.videoPath.empty() ? std::nullopt : groundTruthFor(s.videoPath);
         if (!truthFile)
             continue;
-        const auto track = TrackStore(project).track(s.id, model->id);
+        const auto track = tracks.track(s.id, model->id);
         if (track.empty())
             continue;
         const auto truth = sample::readLandmarksCsv(*truthFile);
