@@ -15,6 +15,7 @@ add_library(dv_ui STATIC
   dialogs/importdialog.h
   dialogs/samplecorpusdialog.cpp
   dialogs/samplecorpusdialog.h
+  document/labelselection.h
   document/projectdocument.cpp
   document/projectdocument.h
   editors/corpuseditor.cpp
@@ -35,6 +36,12 @@ add_library(dv_ui STATIC
   media/playback.h
   models/utterancetablemodel.cpp
   models/utterancetablemodel.h
+  timeline/timeaxis.cpp
+  timeline/timeaxis.h
+  timeline/timelinerows.cpp
+  timeline/timelinerows.h
+  timeline/timelinetools.cpp
+  timeline/timelinetools.h
   widgets/landmarkview.cpp
   widgets/landmarkview.h
   widgets/modelview.cpp

@@ -14,6 +14,7 @@
 #include "dv/store/project.h"
 
 #include "dialogs/backgroundtask.h"
+#include "document/labelselection.h"
 
 #include <QObject>
 #include <QString>
@@ -32,19 +33,6 @@ namespace dv {
 struct ImportSource;
 struct ImportOptions;
 struct ImportSummary;
-
-// What is selected in the labelling editor. Times in seconds.
-struct LabelSelection
-{
-    int tier = -1; // selected tier index, -1 none
-    int interval = -1; // selected interval in that tier, -1 none
-    int boundary = 0; // selected boundary in that tier (1..n-1), 0 none
-    double cursor = 0; // the cursor time
-    double start = 0; // selected time range; start == end: none
-    double end = 0;
-
-    friend bool operator==(const LabelSelection &, const LabelSelection &) = default;
-};
 
 class ProjectDocument : public QObject
 {

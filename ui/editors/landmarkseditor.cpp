@@ -238,6 +238,7 @@ void LandmarksEditor::showUtterance(std::int64_t id)
     mUtteranceBox->setCurrentIndex(mUtteranceBox->findData(QVariant::fromValue(qint64(id))));
     const Utterance *u = mDocument && id ? mDocument->utterance(id) : nullptr;
     mFrameCount = u ? u->frameCount : 0;
+    mPlot->showFrames(u ? u->fps : TimeBase(30, 1), mFrameCount);
     if (u)
         mPlayback->load(*u);
     else

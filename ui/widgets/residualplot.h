@@ -1,13 +1,19 @@
 #pragma once
 // A strip chart of the tracking residual of every frame of an utterance, under the video:
-// flagged frames in red, annotated frames marked, the current frame as a line. Clicking
-// goes to a frame.
+// flagged frames in red, annotated frames marked, the current frame as a line. It draws on
+// a TimeAxis, so it can be linked with the timeline and any other time-aligned view;
+// Ctrl+wheel zooms, the wheel scrolls, and clicking (or dragging) goes to a frame.
+
+#include "dv/core/timebase.h"
+#include "timeline/timelinerows.h"
 
 #include <QWidget>
 
 #include <vector>
 
 namespace dv {
+
+class TimeAxis;
 
 class ResidualPlot : public QWidget
 {
@@ -16,10 +22,17 @@ class ResidualPlot : public QWidget
 public:
     explicit ResidualPlot(QWidget *parent = nullptr);
 
+    TimeAxis *timeAxis() const { return mAxis; }
+    // Links the plot to `axis` (not owned); null goes back to the plot's own.
+    void setTimeAxis(TimeAxis *axis);
+
+    // The utterance's video: its rate and number of frames, which set the axis's extent.
+    void showFrames(TimeBase rate, qint64 frameCount);
     // One entry per frame; empty: the utterance is not tracked.
     void setResiduals(std::vector<double> residuals, std::vector<bool> flagged, std::vector<bool> annotated,
                       double threshold);
     void setCurrentFrame(qint64 frame);
+    // The frame under x, and the x of a frame's start (widget pixels).
     qint64 frameAt(int x) const;
     int xOf(qint64 frame) const;
 
@@ -33,12 +46,13 @@ protected:
     void paintEvent(QPaintEvent *event) override;
     void mousePressEvent(QMouseEvent *event) override;
     void mouseMoveEvent(QMouseEvent *event) override;
+    void wheelEvent(QWheelEvent *event) override;
 
 private:
-    std::vector<double> mResiduals;
-    std::vector<bool> mFlagged;
-    std::vector<bool> mAnnotated;
-    double mThreshold = 0;
+    TimeAxis *mOwnAxis;
+    TimeAxis *mAxis = nullptr;
+    FramePlotRow::Data mData;
+    qint64 mFrameCount = 0;
     qint64 mCurrent = 0;
 };
 

@@ -1,6 +1,9 @@
 #pragma once
 // TimelineView: the labelling editor's time-aligned view, after Praat's TextGrid editor:
-// a time ruler, the waveform, and one row per tier, all on one time axis.
+// a time ruler, the waveform, and one row per tier, all on one TimeAxis (shared with any
+// view linked to it). The rows paint (timeline/timelinerows.h); the tools hold each mouse
+// gesture and build the undo commands (timeline/timelinetools.h); this widget lays the rows
+// out and routes events.
 //
 // Mouse: click a tier to select an interval; drag a boundary to move it (one undo step
 // per drag, snapped to video frames when snapping is on); drag on the waveform to select
@@ -10,9 +13,10 @@
 // move the cursor by a frame, Shift+Left/Right select the previous/next boundary,
 // Alt+Left/Right nudge the selected boundary by a frame.
 
-#include "dv/core/tier.h"
 #include "dv/media/audio.h"
+#include "timeline/timelinetools.h"
 
+#include <QPointer>
 #include <QWidget>
 
 #include <cstdint>
@@ -25,7 +29,7 @@ namespace dv {
 
 class Playback;
 class ProjectDocument;
-struct Utterance;
+class TimeAxis;
 
 class TimelineView : public QWidget
 {
@@ -37,8 +41,13 @@ public:
     // Follows the document's current utterance; call after the playback has loaded it.
     void showUtterance(std::int64_t id);
 
-    double viewStart() const { return mViewStart; }
-    double viewEnd() const { return mViewEnd; }
+    // The time axis this view draws on (its own until linked to another's).
+    TimeAxis *timeAxis() const { return mAxis; }
+    // Links the view to `axis` (not owned; must outlive the view, or be reset first).
+    void setTimeAxis(TimeAxis *axis);
+
+    double viewStart() const;
+    double viewEnd() const;
     void setView(double start, double end);
     void zoomBy(double factor, double anchorTime);
     void zoomIn();
@@ -46,7 +55,7 @@ public:
     void zoomToAll();
     void zoomToSelection();
 
-    bool snapToFrames() const { return mSnap; }
+    bool snapToFrames() const { return mEdits.snapToFrames(); }
     void setSnapToFrames(bool snap);
 
     // Geometry, for painting, hit-testing and tests. x in widget pixels.
@@ -88,47 +97,28 @@ protected:
     bool eventFilter(QObject *watched, QEvent *event) override;
 
 private:
-    const Utterance *utterance() const;
-    const Tier *tier(int index) const;
-    double duration() const;
-    double snap(double seconds) const;
-    double frameStep() const;
-    int axisLeft() const;
-    int axisRight() const;
+    const Utterance *utterance() const { return mEdits.utterance(); }
+    const Tier *tier(int index) const { return mEdits.tier(index); }
     int boundaryAt(int tier, double x) const;
-    // Where a dragged boundary lands for mouse time t: snapped, and inside its neighbours.
-    double dragTarget(double t) const;
-
-    void paintRuler(QPainter &p);
-    void paintWaveform(QPainter &p);
-    void paintTier(QPainter &p, int index);
+    void report(const QString &error);
+    void onViewChanged();
     void paintOverlays(QPainter &p);
-
     void updateScrollBar();
-    void selectInterval(int tier, int interval, double cursor);
     void startRename(int tier, int interval);
     void finishRename(bool commit);
-    void nudgeSelectedBoundary(int frames);
     void followPlayhead(double seconds);
 
     ProjectDocument *mDocument;
     Playback *mPlayback;
-    std::int64_t mUtterance = 0;
+    TimeAxis *mOwnAxis;
+    TimeAxis *mAxis;
     std::vector<WaveformPeaks> mPeaks;
-    double mViewStart = 0;
-    double mViewEnd = 1;
-    bool mSnap = true;
     QScrollBar *mScroll;
     bool mUpdatingScroll = false;
 
-    enum class Drag { None, Boundary, Range };
-    Drag mDrag = Drag::None;
-    int mDragTier = -1;
-    int mDragBoundary = 0;
-    Tier mDragOriginal;
-    double mDragTime = 0;
-    double mRangeAnchor = 0;
-    int mNudge = 0; // merge id of the current run of keyboard nudges
+    TierEditTool mEdits;
+    BoundaryDragTool mDrag;
+    RangeSelectTool mRange;
 
     QLineEdit *mEditor;
     int mEditTier = -1;
