@@ -16,6 +16,12 @@ add_library(dv_ui STATIC
   dialogs/samplecorpusdialog.cpp
   dialogs/samplecorpusdialog.h
   document/labelselection.h
+  document/labelsfacet.cpp
+  document/labelsfacet.h
+  document/landmarksfacet.cpp
+  document/landmarksfacet.h
+  document/modelsfacet.cpp
+  document/modelsfacet.h
   document/projectdocument.cpp
   document/projectdocument.h
   editors/corpuseditor.cpp

@@ -1,6 +1,7 @@
 #include "labelcommands.h"
 
 #include "commandids.h"
+#include "document/labelsfacet.h"
 #include "document/projectdocument.h"
 
 #include <QCoreApplication>
@@ -22,13 +23,13 @@ void EditTier::undo()
     // A failed undo leaves what is stored, and the document shows what is stored; the
     // command, which no longer describes a step back, is dropped from the history (Qt
     // deletes a command made obsolete in undo()). The document has said what failed.
-    if (!mDocument->setTier(mUtterance, mTierIndex, mBefore))
+    if (!mDocument->labels().setTier(mUtterance, mTierIndex, mBefore))
         setObsolete(true);
 }
 
 void EditTier::redo()
 {
-    const bool stored = mDocument->setTier(mUtterance, mTierIndex, mAfter);
+    const bool stored = mDocument->labels().setTier(mUtterance, mTierIndex, mAfter);
     // A refused first redo leaves no step behind; a failed later redo drops the step, as
     // in undo().
     if (!stored)

@@ -1,6 +1,7 @@
 #include "landmarkcommands.h"
 
 #include "commandids.h"
+#include "document/landmarksfacet.h"
 #include "document/projectdocument.h"
 
 #include <QCoreApplication>
@@ -25,13 +26,13 @@ void SetLandmarks::undo()
     // A failed undo leaves what is stored, and the document shows what is stored; the
     // command, which no longer describes a step back, is dropped from the history (Qt
     // deletes a command made obsolete in undo()). The document has said what failed.
-    if (!mDocument->setLandmarks(mUtterance, mFrame, mBefore, mBeforeSource))
+    if (!mDocument->landmarks().setLandmarks(mUtterance, mFrame, mBefore, mBeforeSource))
         setObsolete(true);
 }
 
 void SetLandmarks::redo()
 {
-    const bool stored = mDocument->setLandmarks(mUtterance, mFrame, mAfter, mAfterSource);
+    const bool stored = mDocument->landmarks().setLandmarks(mUtterance, mFrame, mAfter, mAfterSource);
     // A refused first redo leaves no step behind; a failed later redo drops the step, as
     // in undo().
     if (!stored)

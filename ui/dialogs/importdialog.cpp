@@ -203,7 +203,7 @@ bool ImportDialog::runImport()
     poll.stop();
     dialog.reset();
     const ImportSummary summary = watcher.result();
-    mDocument->reloadUtterances();
+    mDocument->reload();
 
     mResult = tr("Imported %n utterance(s)", nullptr, summary.imported);
     if (summary.replaced)

@@ -1,35 +1,37 @@
 #pragma once
-// ProjectDocument: an open project as the studio sees it. It owns the engine's Project,
-// the document's undo stack, the utterances loaded so far and the selection.
+// ProjectDocument: an open project as the studio sees it. It owns the engine's Project, the
+// undo stack, the one background job, and a facet per domain that editors work through:
 //
-// Edits go through undo commands, which call the set...() methods here; each of those
-// writes to the project file first (one transaction) and only then changes the document
-// and emits the matching signal, so what the views show is always what is stored.
-
-#include "dv/aam/landmarkstore.h"
-#include "dv/aam/trackstore.h"
-#include "dv/core/utterance.h"
-#include "dv/pipeline/aamworkflow.h"
-#include "dv/pipeline/projectreport.h"
-#include "dv/store/project.h"
+//   labels()     utterances, their tiers, the current utterance and the label selection
+//   landmarks()  the annotated landmark shapes
+//   models()     the newest appearance model and its tracks
+//
+// Gestures, visemes, rigs and curves add facets of their own, the same way. Edits go
+// through undo commands, which call a facet's set...() methods; each of those writes to the
+// project file first (one transaction) and only then changes the facet and emits its
+// signal, so what the views show is always what is stored. While a job runs, every edit is
+// refused (see runJob).
 
 #include "dialogs/backgroundtask.h"
 #include "document/labelselection.h"
+#include "dv/pipeline/projectreport.h"
 
 #include <QObject>
 #include <QString>
 
 #include <functional>
 #include <map>
-#include <optional>
 #include <memory>
 #include <string_view>
-#include <vector>
 
 class QUndoStack;
 
 namespace dv {
 
+class LabelsFacet;
+class LandmarksFacet;
+class ModelsFacet;
+class Project;
 struct ImportSource;
 struct ImportOptions;
 struct ImportSummary;
@@ -49,42 +51,17 @@ public:
     Project &project() { return *mProject; }
     QUndoStack *undoStack() const { return mUndoStack; }
 
-    // ---- utterances
-    const std::vector<UtteranceSummary> &utterances() const { return mSummaries; }
-    // Annotated, tracked and flagged frames of an utterance (zero when none).
+    LabelsFacet &labels() const { return *mLabels; }
+    LandmarksFacet &landmarks() const { return *mLandmarks; }
+    ModelsFacet &models() const { return *mModels; }
+
+    // Annotated, tracked and flagged frames of an utterance (zero when none): the corpus
+    // table's summary across the facets, kept current by them.
     pipeline::UtteranceProgress progress(std::int64_t id) const;
-    // Loads (once) and returns the utterance; null if there is no such id.
-    const Utterance *utterance(std::int64_t id);
-    // Re-reads the list from the project (after an import).
-    void reloadUtterances();
 
-    std::int64_t currentUtterance() const { return mCurrent; }
-    void setCurrentUtterance(std::int64_t id);
-
-    // ---- editing (called by undo commands)
-    // Stores `tier` as tier `index` of utterance `id`. On failure emits errorOccurred,
-    // changes nothing and returns false.
-    bool setTier(std::int64_t id, int index, const Tier &tier);
-
-    // ---- landmarks (called by undo commands; each writes to the project first)
-    const std::vector<LandmarkAnnotation> &landmarks(std::int64_t utterance);
-    const LandmarkAnnotation *landmarks(std::int64_t utterance, std::int64_t frame);
-    // Stores the frame's annotation, or removes it when `points` is empty.
-    bool setLandmarks(std::int64_t utterance, std::int64_t frame, const Shape2d &points, const std::string &source);
-
-    // ---- the appearance model and tracks (the project's newest model)
-    const pipeline::ProjectModel *model();
-    // Why the newest stored model cannot be used (damaged, or built by another version),
-    // or empty. Set by model(); such a model is refused, never used.
-    const QString &modelError() const { return mModelError; }
-    // Builds a model from every annotation (on the calling thread; see runInBackground).
-    pipeline::ProjectModel buildModel(const aam::AamBuildOptions &options, const ProgressCallback &progress);
-    // Tracks utterances (empty: all) with the model; stores the tracks (calling thread).
-    aam::TrackSummary trackUtterances(const std::vector<std::int64_t> &utterances, const ProgressCallback &progress);
-    // After a build or tracking on another thread: reload and tell the views.
-    void modelsChanged();
-    // The newest model's track of an utterance (empty when not tracked).
-    const std::vector<StoredTrackFrame> &track(std::int64_t utterance);
+    // Re-reads everything from the project (after an import): every facet drops what it
+    // had loaded.
+    void reload();
 
     // ---- background jobs (one at a time)
     // Runs `work` on a worker thread while a progress dialog offers Cancel (see
@@ -99,45 +76,32 @@ public:
     // The running job's label, or empty.
     const QString &runningJob() const { return mJob; }
 
-    // ---- selection
-    const LabelSelection &selection() const { return mSelection; }
-    void setSelection(const LabelSelection &selection);
-
     // Runs an import on this project (called by the import dialog's worker; the document
-    // must not be used by anything else meanwhile), then reloads the utterance list.
+    // must not be used by anything else meanwhile). Call reload() afterwards.
     ImportSummary importSources(const std::vector<ImportSource> &sources, const ImportOptions &options,
                                 const std::function<bool(double, std::string_view)> &progress);
 
+    // ---- for the facets
+    // True, after telling the user why, when a job is running.
+    bool refuseWhileBusy();
+    void reportError(const QString &message) { emit errorOccurred(message); }
+    void setAnnotatedFrames(std::int64_t utterance, int count) { mProgress[utterance].annotatedFrames = count; }
+    void reloadProgress();
+
 signals:
     void busyChanged(bool busy);
-    void utterancesChanged();
-    void currentUtteranceChanged(std::int64_t id);
-    void tierChanged(std::int64_t id, int tierIndex);
-    void selectionChanged();
     void errorOccurred(const QString &message);
-    void landmarksChanged(std::int64_t utterance, std::int64_t frame);
-    void modelChanged();
-    void tracksChanged();
 
 private:
     explicit ProjectDocument(std::unique_ptr<Project> project);
-    LabelSelection defaultSelection(std::int64_t id);
-    // True, after telling the user why, when a job is running.
-    bool refuseWhileBusy();
 
     std::unique_ptr<Project> mProject;
     QUndoStack *mUndoStack;
-    std::vector<UtteranceSummary> mSummaries;
     std::map<std::int64_t, pipeline::UtteranceProgress> mProgress;
-    std::map<std::int64_t, Utterance> mLoaded;
-    std::int64_t mCurrent = 0;
-    LabelSelection mSelection;
-    std::map<std::int64_t, std::vector<LandmarkAnnotation>> mLandmarks;
-    std::optional<pipeline::ProjectModel> mModel;
-    bool mModelLoaded = false;
-    QString mModelError;
     QString mJob;
-    std::map<std::int64_t, std::vector<StoredTrackFrame>> mTracks;
+    std::unique_ptr<LabelsFacet> mLabels;
+    std::unique_ptr<LandmarksFacet> mLandmarks;
+    std::unique_ptr<ModelsFacet> mModels;
 };
 
 } // namespace dv

@@ -1,6 +1,7 @@
 #include "corpuseditor.h"
 
 #include "dialogs/importdialog.h"
+#include "document/labelsfacet.h"
 #include "document/projectdocument.h"
 #include "dv/store/project.h"
 #include "models/utterancetablemodel.h"
@@ -86,9 +87,9 @@ void CorpusEditor::setDocument(ProjectDocument *document)
     mTable->resizeColumnsToContents();
     mTable->horizontalHeader()->resizeSection(UtteranceTableModel::Name,
                                               std::max(160, mTable->horizontalHeader()->sectionSize(0)));
-    connect(document, &ProjectDocument::utterancesChanged, this, &CorpusEditor::updateSummary);
-    connect(document, &ProjectDocument::tierChanged, this, &CorpusEditor::updateSummary);
-    connect(document, &ProjectDocument::currentUtteranceChanged, this, [this](std::int64_t id) {
+    connect(&document->labels(), &LabelsFacet::utterancesChanged, this, &CorpusEditor::updateSummary);
+    connect(&document->labels(), &LabelsFacet::tierChanged, this, &CorpusEditor::updateSummary);
+    connect(&document->labels(), &LabelsFacet::currentUtteranceChanged, this, [this](std::int64_t id) {
         const int row = mModel ? mModel->rowOf(id) : -1;
         if (row >= 0)
             mTable->selectRow(mProxy->mapFromSource(mModel->index(row, 0)).row());
@@ -96,10 +97,10 @@ void CorpusEditor::setDocument(ProjectDocument *document)
     connect(mTable->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
             [this](const QModelIndex &current) {
                 if (mDocument && current.isValid())
-                    mDocument->setCurrentUtterance(mModel->idAt(mProxy->mapToSource(current).row()));
+                    mDocument->labels().setCurrentUtterance(mModel->idAt(mProxy->mapToSource(current).row()));
             });
     updateSummary();
-    const int row = mModel->rowOf(document->currentUtterance());
+    const int row = mModel->rowOf(document->labels().currentUtterance());
     if (row >= 0)
         mTable->selectRow(mProxy->mapFromSource(mModel->index(row, 0)).row());
 }
@@ -111,12 +112,12 @@ void CorpusEditor::updateSummary()
     int phones = 0;
     double seconds = 0;
     int synthetic = 0;
-    for (const UtteranceSummary &u : mDocument->utterances()) {
+    for (const UtteranceSummary &u : mDocument->labels().utterances()) {
         phones += u.phoneCount;
         seconds += u.duration;
         synthetic += u.synthetic;
     }
-    const int n = int(mDocument->utterances().size());
+    const int n = int(mDocument->labels().utterances().size());
     QString text = tr("%n utterance(s), %1 s, %2 phones", nullptr, n).arg(seconds, 0, 'f', 1).arg(phones);
     if (synthetic > 0)
         text += QStringLiteral("  ·  ") + tr("%n synthetic (made by the sample-corpus generator)", nullptr, synthetic);
@@ -131,8 +132,8 @@ void CorpusEditor::openSelected()
         return;
     const QModelIndex current = mTable->currentIndex();
     if (current.isValid())
-        mDocument->setCurrentUtterance(mModel->idAt(mProxy->mapToSource(current).row()));
-    if (mDocument->currentUtterance())
+        mDocument->labels().setCurrentUtterance(mModel->idAt(mProxy->mapToSource(current).row()));
+    if (mDocument->labels().currentUtterance())
         emit switchRequested(QStringLiteral("labelling"));
 }
 

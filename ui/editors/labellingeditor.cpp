@@ -1,5 +1,8 @@
 #include "labellingeditor.h"
 
+#include "document/labelsfacet.h"
+#include "document/landmarksfacet.h"
+#include "document/modelsfacet.h"
 #include "document/projectdocument.h"
 #include "dv/aam/landmarkscheme.h"
 #include "dv/plugin/labelio.h"
@@ -34,7 +37,7 @@ LabellingEditor::LabellingEditor(const LabelIO *labelIO, QObject *parent)
     mToolBar->addWidget(mUtteranceBox);
     connect(mUtteranceBox, &QComboBox::activated, this, [this](int index) {
         if (mDocument)
-            mDocument->setCurrentUtterance(mUtteranceBox->itemData(index).toLongLong());
+            mDocument->labels().setCurrentUtterance(mUtteranceBox->itemData(index).toLongLong());
     });
     mToolBar->addSeparator();
 
@@ -99,10 +102,10 @@ LabellingEditor::LabellingEditor(const LabelIO *labelIO, QObject *parent)
         // Stopped: the picture and the cursor's time readout agree again. Playing on to the
         // end of the utterance leaves the cursor there (as pausing does); a played
         // selection returns the picture to the cursor (as Praat returns its cursor).
-        LabelSelection sel = mDocument->selection();
+        LabelSelection sel = mDocument->labels().selection();
         if (mPlayback->position() >= mPlayback->duration() - 1e-9) {
             sel.cursor = mPlayback->position();
-            mDocument->setSelection(sel);
+            mDocument->labels().setSelection(sel);
         } else if (std::abs(mPlayback->position() - sel.cursor) > 1e-9) {
             mPlayback->seek(sel.cursor);
         }
@@ -157,15 +160,15 @@ void LabellingEditor::setDocument(ProjectDocument *document)
     connect(mTimeline, &TimelineView::message, this, &Editor::statusMessage);
     connect(mTimeline, &TimelineView::playRequested, this,
             [this](double from, double to) { mPlayback->play(from, to); });
-    mConnections << connect(document, &ProjectDocument::currentUtteranceChanged, this, &LabellingEditor::showUtterance);
-    mConnections << connect(document, &ProjectDocument::utterancesChanged, this, &LabellingEditor::fillUtteranceBox);
-    mConnections << connect(document, &ProjectDocument::selectionChanged, this, [this] {
+    mConnections << connect(&document->labels(), &LabelsFacet::currentUtteranceChanged, this, &LabellingEditor::showUtterance);
+    mConnections << connect(&document->labels(), &LabelsFacet::utterancesChanged, this, &LabellingEditor::fillUtteranceBox);
+    mConnections << connect(&document->labels(), &LabelsFacet::selectionChanged, this, [this] {
         // Scrubbing: the picture follows the cursor while nothing plays.
         if (mDocument && !mPlayback->isPlaying())
-            mPlayback->seek(mDocument->selection().cursor);
+            mPlayback->seek(mDocument->labels().selection().cursor);
     });
     fillUtteranceBox();
-    showUtterance(document->currentUtterance());
+    showUtterance(document->labels().currentUtterance());
 }
 
 void LabellingEditor::fillUtteranceBox()
@@ -173,15 +176,15 @@ void LabellingEditor::fillUtteranceBox()
     mUtteranceBox->clear();
     if (!mDocument)
         return;
-    for (const UtteranceSummary &u : mDocument->utterances())
+    for (const UtteranceSummary &u : mDocument->labels().utterances())
         mUtteranceBox->addItem(toQString(u.name), QVariant::fromValue(qint64(u.id)));
-    mUtteranceBox->setCurrentIndex(mUtteranceBox->findData(QVariant::fromValue(qint64(mDocument->currentUtterance()))));
+    mUtteranceBox->setCurrentIndex(mUtteranceBox->findData(QVariant::fromValue(qint64(mDocument->labels().currentUtterance()))));
 }
 
 void LabellingEditor::showUtterance(std::int64_t id)
 {
     mUtteranceBox->setCurrentIndex(mUtteranceBox->findData(QVariant::fromValue(qint64(id))));
-    const Utterance *u = (mDocument && id) ? mDocument->utterance(id) : nullptr;
+    const Utterance *u = (mDocument && id) ? mDocument->labels().utterance(id) : nullptr;
     if (!u) {
         mPlayback->unload();
         mVideo->setPlaceholder(tr("The project has no utterances yet. Import some in the corpus editor."));
@@ -206,9 +209,9 @@ void LabellingEditor::showTrack(std::int64_t frame)
     // The frame's status and its tracked lips over the video.
     if (!mDocument || !mVideo)
         return;
-    const std::int64_t utt = mDocument->currentUtterance();
-    const auto &track = mDocument->track(utt);
-    const bool annotated = mDocument->landmarks(utt, frame) != nullptr;
+    const std::int64_t utt = mDocument->labels().currentUtterance();
+    const auto &track = mDocument->models().track(utt);
+    const bool annotated = mDocument->landmarks().annotation(utt, frame) != nullptr;
     if (frame < 0 || frame >= std::int64_t(track.size())) {
         mVideo->setOverlay({}, {}, annotated ? tr("annotated") : QString());
         return;
@@ -238,31 +241,31 @@ void LabellingEditor::togglePlay()
         return;
     if (mPlayback->isPlaying()) {
         mPlayback->pause();
-        LabelSelection sel = mDocument->selection();
+        LabelSelection sel = mDocument->labels().selection();
         sel.cursor = mPlayback->position();
-        mDocument->setSelection(sel);
+        mDocument->labels().setSelection(sel);
         return;
     }
-    mPlayback->play(mDocument->selection().cursor);
+    mPlayback->play(mDocument->labels().selection().cursor);
 }
 
 void LabellingEditor::stepFrames(int frames)
 {
-    if (!mDocument || !mDocument->utterance(mDocument->currentUtterance()))
+    if (!mDocument || !mDocument->labels().utterance(mDocument->labels().currentUtterance()))
         return;
     mPlayback->pause();
-    const TimeBase fps = mDocument->utterance(mDocument->currentUtterance())->fps;
-    LabelSelection sel = mDocument->selection();
+    const TimeBase fps = mDocument->labels().utterance(mDocument->labels().currentUtterance())->fps;
+    LabelSelection sel = mDocument->labels().selection();
     const std::int64_t frame = std::max<std::int64_t>(0, fps.nearestFrame(sel.cursor) + frames);
     sel.cursor = std::min(fps.frameToSeconds(frame), mPlayback->duration());
-    mDocument->setSelection(sel);
+    mDocument->labels().setSelection(sel);
 }
 
 void LabellingEditor::exportLabels()
 {
     if (!mDocument)
         return;
-    const Utterance *u = mDocument->utterance(mDocument->currentUtterance());
+    const Utterance *u = mDocument->labels().utterance(mDocument->labels().currentUtterance());
     if (!u)
         return;
     QSettings settings;

@@ -2,6 +2,9 @@
 
 #include "commands/landmarkcommands.h"
 #include "dialogs/backgroundtask.h"
+#include "document/labelsfacet.h"
+#include "document/landmarksfacet.h"
+#include "document/modelsfacet.h"
 #include "document/projectdocument.h"
 #include "dv/aam/fitter.h"
 #include "dv/aam/landmarkscheme.h"
@@ -70,7 +73,7 @@ LandmarksEditor::LandmarksEditor(QObject *parent)
     mToolBar->addWidget(mFrameBox);
     connect(mUtteranceBox, &QComboBox::activated, this, [this](int index) {
         if (mDocument)
-            mDocument->setCurrentUtterance(mUtteranceBox->itemData(index).toLongLong());
+            mDocument->labels().setCurrentUtterance(mUtteranceBox->itemData(index).toLongLong());
     });
     connect(mFrameBox, &QSpinBox::valueChanged, this, [this](int v) { goToFrame(v); });
 
@@ -154,7 +157,7 @@ LandmarksEditor::LandmarksEditor(QObject *parent)
             return;
         const auto utt = item->data(UtteranceRole).toLongLong();
         if (utt != mUtterance)
-            mDocument->setCurrentUtterance(utt);
+            mDocument->labels().setCurrentUtterance(utt);
         goToFrame(item->data(FrameRole).toLongLong());
     });
     connect(mFrames, &QListWidget::itemClicked, mFrames, &QListWidget::itemActivated);
@@ -201,30 +204,30 @@ void LandmarksEditor::setDocument(ProjectDocument *document)
     mFrames->clear();
     if (!document)
         return;
-    for (const UtteranceSummary &u : document->utterances())
+    for (const UtteranceSummary &u : document->labels().utterances())
         mUtteranceBox->addItem(toQString(u.name), QVariant::fromValue(qint64(u.id)));
-    mConnections << connect(document, &ProjectDocument::currentUtteranceChanged, this, &LandmarksEditor::showUtterance);
-    mConnections << connect(document, &ProjectDocument::landmarksChanged, this, [this](std::int64_t utt, std::int64_t) {
+    mConnections << connect(&document->labels(), &LabelsFacet::currentUtteranceChanged, this, &LandmarksEditor::showUtterance);
+    mConnections << connect(&document->landmarks(), &LandmarksFacet::landmarksChanged, this, [this](std::int64_t utt, std::int64_t) {
         if (utt == mUtterance)
             refreshFrame();
         refreshLists();
     });
-    mConnections << connect(document, &ProjectDocument::tracksChanged, this, [this] {
+    mConnections << connect(&document->models(), &ModelsFacet::tracksChanged, this, [this] {
         refreshFrame();
         refreshLists();
     });
-    mConnections << connect(document, &ProjectDocument::modelChanged, this, [this] {
-        const pipeline::ProjectModel *m = mDocument->model();
+    mConnections << connect(&document->models(), &ModelsFacet::modelChanged, this, [this] {
+        const pipeline::ProjectModel *m = mDocument->models().model();
         mView->setMesh(m ? m->model.mesh().triangles : std::vector<aam::Triangle>{});
     });
-    mConnections << connect(document, &ProjectDocument::utterancesChanged, this, [this] {
+    mConnections << connect(&document->labels(), &LabelsFacet::utterancesChanged, this, [this] {
         mUtteranceBox->clear();
-        for (const UtteranceSummary &u : mDocument->utterances())
+        for (const UtteranceSummary &u : mDocument->labels().utterances())
             mUtteranceBox->addItem(toQString(u.name), QVariant::fromValue(qint64(u.id)));
     });
-    const pipeline::ProjectModel *m = document->model();
+    const pipeline::ProjectModel *m = document->models().model();
     mView->setMesh(m ? m->model.mesh().triangles : std::vector<aam::Triangle>{});
-    showUtterance(document->currentUtterance());
+    showUtterance(document->labels().currentUtterance());
 }
 
 void LandmarksEditor::deactivate()
@@ -236,7 +239,7 @@ void LandmarksEditor::showUtterance(std::int64_t id)
 {
     mUtterance = id;
     mUtteranceBox->setCurrentIndex(mUtteranceBox->findData(QVariant::fromValue(qint64(id))));
-    const Utterance *u = mDocument && id ? mDocument->utterance(id) : nullptr;
+    const Utterance *u = mDocument && id ? mDocument->labels().utterance(id) : nullptr;
     mFrameCount = u ? u->frameCount : 0;
     mPlot->showFrames(u ? u->fps : TimeBase(30, 1), mFrameCount);
     if (u)
@@ -249,8 +252,8 @@ void LandmarksEditor::showUtterance(std::int64_t id)
     mFrame = -1;
     // Open on the first annotated frame, if any.
     std::int64_t first = 0;
-    if (mDocument && id && !mDocument->landmarks(id).empty())
-        first = mDocument->landmarks(id).front().frame;
+    if (mDocument && id && !mDocument->landmarks().annotations(id).empty())
+        first = mDocument->landmarks().annotations(id).front().frame;
     goToFrame(first);
     refreshLists();
 }
@@ -275,11 +278,11 @@ Shape2d LandmarksEditor::currentShape(bool *annotated) const
     *annotated = false;
     if (!mDocument)
         return {};
-    if (const LandmarkAnnotation *a = mDocument->landmarks(mUtterance, mFrame)) {
+    if (const LandmarkAnnotation *a = mDocument->landmarks().annotation(mUtterance, mFrame)) {
         *annotated = true;
         return a->points;
     }
-    const auto &track = mDocument->track(mUtterance);
+    const auto &track = mDocument->models().track(mUtterance);
     if (mFrame >= 0 && mFrame < std::int64_t(track.size()))
         return track[std::size_t(mFrame)].points;
     return {};
@@ -293,8 +296,8 @@ void LandmarksEditor::refreshFrame()
         mView->setImage(mPlayback->frameAt(mPlayback->fps().frameToSeconds(mFrame) + 1e-6));
     else
         mView->setImage(mPlayback->frameAt(mPlayback->fps().frameToSeconds(mFrame) + 1e-6));
-    const LandmarkAnnotation *a = mDocument->landmarks(mUtterance, mFrame);
-    const auto &track = mDocument->track(mUtterance);
+    const LandmarkAnnotation *a = mDocument->landmarks().annotation(mUtterance, mFrame);
+    const auto &track = mDocument->models().track(mUtterance);
     const StoredTrackFrame *t = mFrame < std::int64_t(track.size()) ? &track[std::size_t(mFrame)] : nullptr;
     QString caption = tr("frame %1").arg(mFrame);
     if (a) {
@@ -321,8 +324,8 @@ void LandmarksEditor::refreshLists()
     mFrames->clear();
     if (!mDocument || !mUtterance)
         return;
-    const auto &annotations = mDocument->landmarks(mUtterance);
-    const auto &track = mDocument->track(mUtterance);
+    const auto &annotations = mDocument->landmarks().annotations(mUtterance);
+    const auto &track = mDocument->models().track(mUtterance);
     std::vector<double> residuals;
     std::vector<bool> flagged, annotated(std::size_t(std::max<std::int64_t>(0, mFrameCount)), false);
     for (const StoredTrackFrame &f : track) {
@@ -345,16 +348,16 @@ void LandmarksEditor::refreshLists()
         item->setData(FrameRole, QVariant::fromValue(qint64(f.frame)));
     }
     for (const auto &[utt, frame] : mSuggestions) {
-        const auto s = std::find_if(mDocument->utterances().begin(), mDocument->utterances().end(),
+        const auto s = std::find_if(mDocument->labels().utterances().begin(), mDocument->labels().utterances().end(),
                                     [u = utt](const UtteranceSummary &x) { return x.id == u; });
-        if (s == mDocument->utterances().end() || mDocument->landmarks(utt, frame))
+        if (s == mDocument->labels().utterances().end() || mDocument->landmarks().annotation(utt, frame))
             continue;
         auto *item = new QListWidgetItem(tr("suggested: %1, frame %2").arg(toQString(s->name)).arg(frame), mFrames);
         item->setForeground(QColor(40, 90, 180));
         item->setData(UtteranceRole, QVariant::fromValue(qint64(utt)));
         item->setData(FrameRole, QVariant::fromValue(qint64(frame)));
     }
-    const pipeline::ProjectModel *m = mDocument->model();
+    const pipeline::ProjectModel *m = mDocument->models().model();
     // The line is where this utterance's frames get flagged (see tracker.h).
     std::vector<double> fitted;
     for (std::size_t k = 0; k < residuals.size(); ++k)
@@ -371,7 +374,7 @@ void LandmarksEditor::stepAnnotated(int direction)
 {
     if (!mDocument)
         return;
-    const auto &list = mDocument->landmarks(mUtterance);
+    const auto &list = mDocument->landmarks().annotations(mUtterance);
     if (direction > 0) {
         for (const LandmarkAnnotation &a : list)
             if (a.frame > mFrame)
@@ -387,7 +390,7 @@ void LandmarksEditor::stepAnnotated(int direction)
 
 void LandmarksEditor::applyShape(const Shape2d &shape, const std::string &source, const QString &text)
 {
-    const LandmarkAnnotation *a = mDocument->landmarks(mUtterance, mFrame);
+    const LandmarkAnnotation *a = mDocument->landmarks().annotation(mUtterance, mFrame);
     mDocument->undoStack()->push(new SetLandmarks(mDocument, mUtterance, mFrame, a ? a->points : Shape2d{},
                                                   a ? a->source : std::string(), shape, source, text));
 }
@@ -396,7 +399,7 @@ void LandmarksEditor::onPointsMoved(const Shape2d &shape, int drag)
 {
     if (!mDocument)
         return;
-    const LandmarkAnnotation *a = mDocument->landmarks(mUtterance, mFrame);
+    const LandmarkAnnotation *a = mDocument->landmarks().annotation(mUtterance, mFrame);
     mDocument->undoStack()->push(new MoveLandmarks(mDocument, mUtterance, mFrame, drag, a ? a->points : Shape2d{},
                                                    a ? a->source : std::string(), shape));
 }
@@ -407,12 +410,12 @@ void LandmarksEditor::placeMeanShape()
         return;
     const QImage frame = mView->image();
     Shape2d shape;
-    if (const pipeline::ProjectModel *m = mDocument->model()) {
+    if (const pipeline::ProjectModel *m = mDocument->models().model()) {
         // The mean shape, placed where the nearest known shape of this utterance is.
         bool annotated = false;
         Shape2d near = currentShape(&annotated);
-        if (near.empty() && !mDocument->landmarks(mUtterance).empty())
-            near = mDocument->landmarks(mUtterance).front().points;
+        if (near.empty() && !mDocument->landmarks().annotations(mUtterance).empty())
+            near = mDocument->landmarks().annotations(mUtterance).front().points;
         Similarity pose;
         if (!near.empty())
             m->model.shapeParams(near, &pose);
@@ -448,14 +451,14 @@ void LandmarksEditor::copyNearestAnnotation()
     if (!mDocument)
         return;
     const LandmarkAnnotation *best = nullptr;
-    for (const LandmarkAnnotation &a : mDocument->landmarks(mUtterance)) {
+    for (const LandmarkAnnotation &a : mDocument->landmarks().annotations(mUtterance)) {
         if (a.frame != mFrame && (!best || std::llabs(a.frame - mFrame) < std::llabs(best->frame - mFrame)))
             best = &a;
     }
     if (!best) {
-        for (const UtteranceSummary &u : mDocument->utterances()) {
-            if (!mDocument->landmarks(u.id).empty()) {
-                best = &mDocument->landmarks(u.id).front();
+        for (const UtteranceSummary &u : mDocument->labels().utterances()) {
+            if (!mDocument->landmarks().annotations(u.id).empty()) {
+                best = &mDocument->landmarks().annotations(u.id).front();
                 break;
             }
         }
@@ -471,7 +474,7 @@ void LandmarksEditor::fitHere()
 {
     if (!mDocument)
         return;
-    const pipeline::ProjectModel *m = mDocument->model();
+    const pipeline::ProjectModel *m = mDocument->models().model();
     if (!m) {
         emit statusMessage(tr("There is no appearance model yet: build one in the model editor."));
         return;
@@ -479,9 +482,9 @@ void LandmarksEditor::fitHere()
     bool annotated = false;
     Shape2d start = currentShape(&annotated);
     if (start.empty()) {
-        for (const UtteranceSummary &u : mDocument->utterances()) {
-            if (!mDocument->landmarks(u.id).empty()) {
-                start = mDocument->landmarks(u.id).front().points;
+        for (const UtteranceSummary &u : mDocument->labels().utterances()) {
+            if (!mDocument->landmarks().annotations(u.id).empty()) {
+                start = mDocument->landmarks().annotations(u.id).front().points;
                 break;
             }
         }
@@ -500,7 +503,7 @@ void LandmarksEditor::fitHere()
 
 void LandmarksEditor::removeAnnotation()
 {
-    if (!mDocument || !mDocument->landmarks(mUtterance, mFrame))
+    if (!mDocument || !mDocument->landmarks().annotation(mUtterance, mFrame))
         return;
     applyShape({}, {}, tr("Remove Annotation"));
 }
@@ -530,7 +533,7 @@ void LandmarksEditor::track(const std::vector<std::int64_t> &utterances)
 {
     if (!mDocument)
         return;
-    if (!mDocument->model()) {
+    if (!mDocument->models().model()) {
         emit statusMessage(tr("There is no appearance model yet: build one in the model editor."));
         return;
     }
@@ -540,10 +543,10 @@ void LandmarksEditor::track(const std::vector<std::int64_t> &utterances)
     ProjectDocument *doc = mDocument;
     const TaskResult r = mDocument->runJob(mSplitter, tr("Tracking..."),
                                          [&](const ProgressCallback &progress) {
-                                             summary = doc->trackUtterances(utterances, progress);
+                                             summary = doc->models().trackUtterances(utterances, progress);
                                          },
                                          &error);
-    mDocument->modelsChanged();
+    mDocument->models().modelsChanged();
     if (r == TaskResult::Failed)
         emit statusMessage(error);
     else if (r == TaskResult::Cancelled)

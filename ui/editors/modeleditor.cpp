@@ -1,6 +1,9 @@
 #include "modeleditor.h"
 
 #include "dialogs/backgroundtask.h"
+#include "document/labelsfacet.h"
+#include "document/landmarksfacet.h"
+#include "document/modelsfacet.h"
 #include "document/projectdocument.h"
 #include "dv/plugin/qtconvert.h"
 #include "widgets/modelview.h"
@@ -131,8 +134,8 @@ void ModelEditor::setDocument(ProjectDocument *document)
     mDocument = document;
     mBuild->setEnabled(document != nullptr);
     if (document) {
-        mConnections << connect(document, &ProjectDocument::modelChanged, this, &ModelEditor::refresh);
-        mConnections << connect(document, &ProjectDocument::landmarksChanged, this, &ModelEditor::refresh);
+        mConnections << connect(&document->models(), &ModelsFacet::modelChanged, this, &ModelEditor::refresh);
+        mConnections << connect(&document->landmarks(), &LandmarksFacet::landmarksChanged, this, &ModelEditor::refresh);
     }
     refresh();
 }
@@ -157,16 +160,16 @@ void ModelEditor::refresh()
         return;
     }
     int annotated = 0;
-    for (const UtteranceSummary &u : mDocument->utterances())
+    for (const UtteranceSummary &u : mDocument->labels().utterances())
         annotated += mDocument->progress(u.id).annotatedFrames;
-    const pipeline::ProjectModel *m = mDocument->model();
+    const pipeline::ProjectModel *m = mDocument->models().model();
     QString status = tr("%n annotated frame(s) in the project.", nullptr, annotated);
     if (annotated < 3)
         status += QLatin1Char(' ') + tr("Annotate at least 3 frames in the landmarks editor to build a model.");
     mBuild->setEnabled(annotated >= 3);
-    if (!mDocument->modelError().isEmpty())
+    if (!mDocument->models().modelError().isEmpty())
         status += QStringLiteral("<br><span style=\"color:#b02818\"><b>") + tr("The stored model cannot be used.")
-            + QStringLiteral("</b> ") + mDocument->modelError().toHtmlEscaped() + QStringLiteral("</span>");
+            + QStringLiteral("</b> ") + mDocument->models().modelError().toHtmlEscaped() + QStringLiteral("</span>");
     if (m) {
         status += QStringLiteral("<br><b>") + tr("Model %1").arg(m->id) + QStringLiteral("</b>: ") +
                   toQString(m->model.summary()).toHtmlEscaped();
@@ -216,12 +219,12 @@ void ModelEditor::rebuildSliders()
     mSliders.clear();
     delete mSliderBox->layout();
     qDeleteAll(mSliderBox->findChildren<QLabel *>(QString(), Qt::FindDirectChildrenOnly));
-    const pipeline::ProjectModel *m = mDocument ? mDocument->model() : nullptr;
+    const pipeline::ProjectModel *m = mDocument ? mDocument->models().model() : nullptr;
     mReset->setEnabled(m != nullptr);
     if (!m) {
         mSliderBox->setMinimumHeight(0);
         mView->setPlaceholder(!mDocument ? QString()
-                              : mDocument->modelError().isEmpty() ? tr("No model yet: build one from the annotated frames.")
+                              : mDocument->models().modelError().isEmpty() ? tr("No model yet: build one from the annotated frames.")
                                                                    : tr("The stored model cannot be used: build it again."));
         return;
     }
@@ -263,7 +266,7 @@ void ModelEditor::rebuildSliders()
 
 void ModelEditor::renderInstance()
 {
-    const pipeline::ProjectModel *m = mDocument ? mDocument->model() : nullptr;
+    const pipeline::ProjectModel *m = mDocument ? mDocument->models().model() : nullptr;
     if (!m)
         return;
     // Shape and appearance sliders add to each other; combined modes add through eq 3.
@@ -314,8 +317,8 @@ bool ModelEditor::buildModel()
     QString error;
     ProjectDocument *doc = mDocument;
     const TaskResult r = mDocument->runJob(mSplitter, tr("Building the appearance model..."),
-                                         [&](const ProgressCallback &progress) { doc->buildModel(o, progress); }, &error);
-    mDocument->modelsChanged();
+                                         [&](const ProgressCallback &progress) { doc->models().buildModel(o, progress); }, &error);
+    mDocument->models().modelsChanged();
     if (r == TaskResult::Failed) {
         emit statusMessage(error);
         mStatus->setText(mStatus->text() + QStringLiteral("<br><font color=\"#b02020\">") + error.toHtmlEscaped() +

@@ -2,6 +2,7 @@
 
 #include "dialogs/backgroundtask.h"
 #include "dialogs/samplecorpusdialog.h"
+#include "document/labelsfacet.h"
 #include "document/projectdocument.h"
 #include "dv/plugin/qtconvert.h"
 #include "dv/sample/samplecorpus.h"
@@ -237,7 +238,7 @@ bool MainWindow::openProject(const QString &path)
     mRecent->add(path);
     statusBar()->showMessage(tr("Opened %1").arg(QDir::toNativeSeparators(mDocument->path())), 5000);
     const QString last = QSettings().value(QStringLiteral("mainWindow/editor"), QStringLiteral("corpus")).toString();
-    showEditor(mDocument->utterances().empty() ? QStringLiteral("corpus") : last);
+    showEditor(mDocument->labels().utterances().empty() ? QStringLiteral("corpus") : last);
     return true;
 }
 
@@ -290,7 +291,7 @@ bool MainWindow::newProjectFromSample(const QString &path, int sentences, quint6
                                                [&](double f, std::string_view step) { return progress(0.9 + 0.1 * f, step); });
         },
         &error);
-    doc->reloadUtterances();
+    doc->reload();
     setDocument(std::move(doc));
     mRecent->add(path);
     if (result == TaskResult::Failed) {
@@ -299,7 +300,7 @@ bool MainWindow::newProjectFromSample(const QString &path, int sentences, quint6
     }
     if (result == TaskResult::Cancelled || imported.cancelled) {
         statusBar()->showMessage(tr("Cancelled: the project holds the %n utterance(s) imported before that", nullptr,
-                                    int(mDocument->utterances().size())),
+                                    int(mDocument->labels().utterances().size())),
                                  10000);
         return false;
     }
@@ -313,9 +314,9 @@ bool MainWindow::newProjectFromSample(const QString &path, int sentences, quint6
 
 void MainWindow::playFirstUtterance()
 {
-    if (!mDocument || mDocument->utterances().empty())
+    if (!mDocument || mDocument->labels().utterances().empty())
         return;
-    mDocument->setCurrentUtterance(mDocument->utterances().front().id);
+    mDocument->labels().setCurrentUtterance(mDocument->labels().utterances().front().id);
     showEditor(QStringLiteral("labelling"));
     mLabelling->playback()->play(0);
 }

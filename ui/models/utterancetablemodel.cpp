@@ -1,5 +1,8 @@
 #include "utterancetablemodel.h"
 
+#include "document/labelsfacet.h"
+#include "document/landmarksfacet.h"
+#include "document/modelsfacet.h"
 #include "document/projectdocument.h"
 #include "dv/plugin/qtconvert.h"
 
@@ -12,13 +15,13 @@ UtteranceTableModel::UtteranceTableModel(ProjectDocument *document, QObject *par
     : QAbstractTableModel(parent)
     , mDocument(document)
 {
-    connect(document, &ProjectDocument::utterancesChanged, this, [this] {
+    connect(&document->labels(), &LabelsFacet::utterancesChanged, this, [this] {
         beginResetModel();
         endResetModel();
     });
-    connect(document, &ProjectDocument::tierChanged, this, [this](std::int64_t id, int) { onTierChanged(id); });
-    connect(document, &ProjectDocument::landmarksChanged, this, [this](std::int64_t id, std::int64_t) { onTierChanged(id); });
-    connect(document, &ProjectDocument::tracksChanged, this, [this] {
+    connect(&document->labels(), &LabelsFacet::tierChanged, this, [this](std::int64_t id, int) { onTierChanged(id); });
+    connect(&document->landmarks(), &LandmarksFacet::landmarksChanged, this, [this](std::int64_t id, std::int64_t) { onTierChanged(id); });
+    connect(&document->models(), &ModelsFacet::tracksChanged, this, [this] {
         if (rowCount() > 0)
             emit dataChanged(index(0, 0), index(rowCount() - 1, ColumnCount - 1));
     });
@@ -26,7 +29,7 @@ UtteranceTableModel::UtteranceTableModel(ProjectDocument *document, QObject *par
 
 int UtteranceTableModel::rowCount(const QModelIndex &parent) const
 {
-    return parent.isValid() ? 0 : int(mDocument->utterances().size());
+    return parent.isValid() ? 0 : int(mDocument->labels().utterances().size());
 }
 
 int UtteranceTableModel::columnCount(const QModelIndex &parent) const
@@ -36,13 +39,13 @@ int UtteranceTableModel::columnCount(const QModelIndex &parent) const
 
 std::int64_t UtteranceTableModel::idAt(int row) const
 {
-    const auto &list = mDocument->utterances();
+    const auto &list = mDocument->labels().utterances();
     return row >= 0 && row < int(list.size()) ? list[std::size_t(row)].id : 0;
 }
 
 int UtteranceTableModel::rowOf(std::int64_t id) const
 {
-    const auto &list = mDocument->utterances();
+    const auto &list = mDocument->labels().utterances();
     for (std::size_t i = 0; i < list.size(); ++i) {
         if (list[i].id == id)
             return int(i);
@@ -52,9 +55,9 @@ int UtteranceTableModel::rowOf(std::int64_t id) const
 
 QVariant UtteranceTableModel::data(const QModelIndex &index, int role) const
 {
-    if (!index.isValid() || index.row() >= int(mDocument->utterances().size()))
+    if (!index.isValid() || index.row() >= int(mDocument->labels().utterances().size()))
         return {};
-    const UtteranceSummary &u = mDocument->utterances()[std::size_t(index.row())];
+    const UtteranceSummary &u = mDocument->labels().utterances()[std::size_t(index.row())];
     const pipeline::UtteranceProgress p = mDocument->progress(u.id);
     if (role == IdRole)
         return QVariant::fromValue(qint64(u.id));

@@ -1,6 +1,7 @@
 #include "timelinetools.h"
 
 #include "commands/labelcommands.h"
+#include "document/labelsfacet.h"
 #include "document/projectdocument.h"
 #include "dv/plugin/qtconvert.h"
 
@@ -28,7 +29,7 @@ TierEditTool::TierEditTool(ProjectDocument *document)
 
 const Utterance *TierEditTool::utterance() const
 {
-    return mUtterance ? mDocument->utterance(mUtterance) : nullptr;
+    return mUtterance ? mDocument->labels().utterance(mUtterance) : nullptr;
 }
 
 const Tier *TierEditTool::tier(int index) const
@@ -59,7 +60,7 @@ double TierEditTool::frameDuration() const
 
 QString TierEditTool::addBoundaryAtCursor()
 {
-    const LabelSelection &sel = mDocument->selection();
+    const LabelSelection &sel = mDocument->labels().selection();
     const Tier *t = tier(sel.tier);
     if (!t)
         return tr("Select a tier first.");
@@ -72,20 +73,20 @@ QString TierEditTool::addBoundaryAtCursor()
         return tr("There is already a boundary at %1 s on tier \"%2\".").arg(at, 0, 'f', 3).arg(toQString(t->name));
     const int tierIndex = sel.tier;
     mDocument->undoStack()->push(new AddBoundary(mDocument, mUtterance, tierIndex, *t, after));
-    LabelSelection next = mDocument->selection();
+    LabelSelection next = mDocument->labels().selection();
     next.tier = tierIndex;
     next.boundary = *b;
     next.interval = -1;
     next.cursor = at;
     next.start = next.end = 0;
     startRun();
-    mDocument->setSelection(next);
+    mDocument->labels().setSelection(next);
     return {};
 }
 
 const Tier *TierEditTool::selectedBoundaryTier(QString *error) const
 {
-    const LabelSelection &sel = mDocument->selection();
+    const LabelSelection &sel = mDocument->labels().selection();
     const Tier *t = tier(sel.tier);
     if (!t || sel.boundary <= 0 || sel.boundary > t->boundaryCount()) {
         *error = tr("Select a boundary first: click it, or use Shift+Left/Right.");
@@ -100,13 +101,13 @@ QString TierEditTool::removeSelectedBoundary()
     const Tier *t = selectedBoundaryTier(&error);
     if (!t)
         return error;
-    const LabelSelection &sel = mDocument->selection();
+    const LabelSelection &sel = mDocument->labels().selection();
     const int tierIndex = sel.tier;
     const int joined = sel.boundary - 1;
     Tier after = *t;
     after.removeBoundary(sel.boundary);
     mDocument->undoStack()->push(new RemoveBoundary(mDocument, mUtterance, tierIndex, *t, after));
-    selectInterval(tierIndex, joined, mDocument->selection().cursor);
+    selectInterval(tierIndex, joined, mDocument->labels().selection().cursor);
     return {};
 }
 
@@ -116,7 +117,7 @@ QString TierEditTool::nudgeSelectedBoundary(int frames)
     const Tier *t = selectedBoundaryTier(&error);
     if (!t)
         return error;
-    const LabelSelection &sel = mDocument->selection();
+    const LabelSelection &sel = mDocument->labels().selection();
     const double to = snap(t->boundaryTime(sel.boundary) + frames * frameDuration());
     Tier after = *t;
     if (!after.moveBoundary(sel.boundary, to))
@@ -124,10 +125,10 @@ QString TierEditTool::nudgeSelectedBoundary(int frames)
     const int tierIndex = sel.tier;
     const int boundary = sel.boundary;
     mDocument->undoStack()->push(new MoveBoundary(mDocument, mUtterance, tierIndex, boundary, mRun, *t, after));
-    LabelSelection next = mDocument->selection();
+    LabelSelection next = mDocument->labels().selection();
     next.cursor = to;
     next.boundary = boundary;
-    mDocument->setSelection(next);
+    mDocument->labels().setSelection(next);
     return {};
 }
 
@@ -147,7 +148,7 @@ QString TierEditTool::renameInterval(int tierIndex, int interval, const QString 
 
 bool TierEditTool::selectAdjacentBoundary(int direction)
 {
-    LabelSelection sel = mDocument->selection();
+    LabelSelection sel = mDocument->labels().selection();
     const Tier *t = tier(sel.tier);
     if (!t || !t->isInterval() || t->boundaryCount() == 0)
         return false;
@@ -167,13 +168,13 @@ bool TierEditTool::selectAdjacentBoundary(int direction)
     sel.interval = -1;
     sel.cursor = t->boundaryTime(target);
     startRun();
-    mDocument->setSelection(sel);
+    mDocument->labels().setSelection(sel);
     return true;
 }
 
 void TierEditTool::selectInterval(int tierIndex, int interval, double cursor)
 {
-    LabelSelection sel = mDocument->selection();
+    LabelSelection sel = mDocument->labels().selection();
     sel.tier = tierIndex;
     sel.interval = interval;
     sel.boundary = 0;
@@ -185,7 +186,7 @@ void TierEditTool::selectInterval(int tierIndex, int interval, double cursor)
     } else {
         sel.start = sel.end = 0;
     }
-    mDocument->setSelection(sel);
+    mDocument->labels().setSelection(sel);
 }
 
 // ---------------------------------------------------------------- BoundaryDragTool

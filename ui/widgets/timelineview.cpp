@@ -1,5 +1,6 @@
 #include "timelineview.h"
 
+#include "document/labelsfacet.h"
 #include "document/projectdocument.h"
 #include "dv/plugin/qtconvert.h"
 #include "media/playback.h"
@@ -48,11 +49,11 @@ TimelineView::TimelineView(ProjectDocument *document, Playback *playback, QWidge
         const double start = double(v) / kScrollUnit;
         mAxis->setView(start, start + mAxis->viewLength());
     });
-    connect(document, &ProjectDocument::tierChanged, this, [this](std::int64_t id, int) {
+    connect(&document->labels(), &LabelsFacet::tierChanged, this, [this](std::int64_t id, int) {
         if (id == mEdits.utteranceId())
             update();
     });
-    connect(document, &ProjectDocument::selectionChanged, this, [this] { update(); });
+    connect(&document->labels(), &LabelsFacet::selectionChanged, this, [this] { update(); });
     connect(playback, &Playback::positionChanged, this, [this](double t) {
         followPlayhead(t);
         update();
@@ -197,12 +198,12 @@ void TimelineView::zoomBy(double factor, double anchor)
 
 void TimelineView::zoomIn()
 {
-    zoomBy(2.0, mDocument->selection().cursor);
+    zoomBy(2.0, mDocument->labels().selection().cursor);
 }
 
 void TimelineView::zoomOut()
 {
-    zoomBy(0.5, mDocument->selection().cursor);
+    zoomBy(0.5, mDocument->labels().selection().cursor);
 }
 
 void TimelineView::zoomToAll()
@@ -212,7 +213,7 @@ void TimelineView::zoomToAll()
 
 void TimelineView::zoomToSelection()
 {
-    const LabelSelection &s = mDocument->selection();
+    const LabelSelection &s = mDocument->labels().selection();
     if (s.end > s.start)
         setView(s.start, s.end);
 }
@@ -270,7 +271,7 @@ void TimelineView::paintEvent(QPaintEvent *)
     RulerRow().paint(p, {*mAxis, w, rulerRect()});
     if (!mPeaks.empty())
         WaveformRow(mPlayback->audio(), mPeaks).paint(p, {*mAxis, w, waveformRect()});
-    const LabelSelection &sel = mDocument->selection();
+    const LabelSelection &sel = mDocument->labels().selection();
     for (int i = 0; i < int(u->tiers.tiers.size()); ++i) {
         TierRow::Highlight h;
         h.tier = sel.tier == i;
@@ -296,7 +297,7 @@ void TimelineView::paintEvent(QPaintEvent *)
 
 void TimelineView::paintOverlays(QPainter &p)
 {
-    const LabelSelection &sel = mDocument->selection();
+    const LabelSelection &sel = mDocument->labels().selection();
     const Utterance *u = utterance();
     const int top = waveformRect().top();
     const int bottom = tierRect(int(u->tiers.tiers.size())).top();
@@ -336,11 +337,11 @@ void TimelineView::mousePressEvent(QMouseEvent *event)
     if (pos.x() < TimeAxis::axisLeft()) {
         // The gutter: select the tier.
         if (ti >= 0) {
-            LabelSelection sel = mDocument->selection();
+            LabelSelection sel = mDocument->labels().selection();
             sel.tier = ti;
             sel.interval = -1;
             sel.boundary = 0;
-            mDocument->setSelection(sel);
+            mDocument->labels().setSelection(sel);
         }
         return;
     }
@@ -349,13 +350,13 @@ void TimelineView::mousePressEvent(QMouseEvent *event)
         const Tier *tr = tier(ti);
         const int b = boundaryAt(ti, pos.x());
         if (b > 0) {
-            LabelSelection sel = mDocument->selection();
+            LabelSelection sel = mDocument->labels().selection();
             sel.tier = ti;
             sel.boundary = b;
             sel.interval = -1;
             sel.cursor = tr->boundaryTime(b);
             sel.start = sel.end = 0;
-            mDocument->setSelection(sel);
+            mDocument->labels().setSelection(sel);
             const Utterance *u = utterance();
             mDrag.begin(ti, b, *tr, mEdits.snapToFrames() ? std::optional<TimeBase>(u->fps) : std::nullopt,
                         mEdits.startRun());
@@ -365,12 +366,12 @@ void TimelineView::mousePressEvent(QMouseEvent *event)
         return;
     }
     // Ruler or waveform: place the cursor and start a range selection.
-    LabelSelection sel = mDocument->selection();
+    LabelSelection sel = mDocument->labels().selection();
     sel.cursor = t;
     sel.start = sel.end = t;
     sel.interval = -1;
     sel.boundary = 0;
-    mDocument->setSelection(sel);
+    mDocument->labels().setSelection(sel);
     mRange.begin(t);
 }
 
@@ -385,12 +386,12 @@ void TimelineView::mouseMoveEvent(QMouseEvent *event)
     }
     const double t = std::clamp(xToTime(pos.x()), 0.0, mEdits.duration());
     if (mDrag.isActive()) {
-        LabelSelection sel = mDocument->selection();
+        LabelSelection sel = mDocument->labels().selection();
         sel.cursor = mDrag.moveTo(t);
-        mDocument->setSelection(sel);
+        mDocument->labels().setSelection(sel);
         update();
     } else {
-        mDocument->setSelection(mRange.moveTo(mDocument->selection(), t));
+        mDocument->labels().setSelection(mRange.moveTo(mDocument->labels().selection(), t));
     }
 }
 
@@ -452,7 +453,7 @@ void TimelineView::keyPressEvent(QKeyEvent *event)
         QWidget::keyPressEvent(event);
         return;
     }
-    LabelSelection sel = mDocument->selection();
+    LabelSelection sel = mDocument->labels().selection();
     const bool shift = event->modifiers() & Qt::ShiftModifier;
     const bool alt = event->modifiers() & Qt::AltModifier;
     const double duration = mEdits.duration();
@@ -477,7 +478,7 @@ void TimelineView::keyPressEvent(QKeyEvent *event)
         const Tier &t = u->tiers.tiers[std::size_t(sel.tier)];
         sel.interval = t.isInterval() ? t.intervalAt(sel.cursor) : -1;
         sel.boundary = 0;
-        mDocument->setSelection(sel);
+        mDocument->labels().setSelection(sel);
         return;
     }
     case Qt::Key_Left:
@@ -496,18 +497,18 @@ void TimelineView::keyPressEvent(QKeyEvent *event)
         sel.boundary = 0;
         if (t && t->isInterval())
             sel.interval = t->intervalAt(sel.cursor);
-        mDocument->setSelection(sel);
+        mDocument->labels().setSelection(sel);
         mAxis->ensureVisible(sel.cursor);
         return;
     }
     case Qt::Key_Home:
         sel.cursor = 0;
-        mDocument->setSelection(sel);
+        mDocument->labels().setSelection(sel);
         mAxis->ensureVisible(0, 0);
         return;
     case Qt::Key_End:
         sel.cursor = duration;
-        mDocument->setSelection(sel);
+        mDocument->labels().setSelection(sel);
         mAxis->ensureVisible(duration, 1);
         return;
     default:
@@ -527,7 +528,7 @@ void TimelineView::removeSelectedBoundary()
 
 void TimelineView::renameSelectedInterval()
 {
-    const LabelSelection &sel = mDocument->selection();
+    const LabelSelection &sel = mDocument->labels().selection();
     const Tier *t = tier(sel.tier);
     if (!t || !t->isInterval() || sel.interval < 0 || sel.interval >= t->size()) {
         emit message(tr("Select an interval first."));
@@ -597,7 +598,7 @@ bool TimelineView::eventFilter(QObject *watched, QEvent *event)
 
 void TimelineView::playSelection()
 {
-    const LabelSelection &sel = mDocument->selection();
+    const LabelSelection &sel = mDocument->labels().selection();
     if (sel.end > sel.start)
         emit playRequested(sel.start, sel.end);
     else

@@ -2,6 +2,9 @@
 // build a model from the model editor and watch the mode explorer move, track an utterance
 // and see its status change in the corpus table. Screenshots of each.
 
+#include "document/labelsfacet.h"
+#include "document/landmarksfacet.h"
+#include "document/modelsfacet.h"
 #include "document/projectdocument.h"
 #include "dv/aam/landmarkstore.h"
 #include "dv/aam/trackstore.h"
@@ -88,15 +91,15 @@ void test_LandmarksEditor::init()
     mWindow->resize(1280, 860);
     QVERIFY(mWindow->openProject(mPath));
     // The first utterance with an annotation, at its first annotated frame.
-    for (const UtteranceSummary &u : mWindow->document()->utterances()) {
-        if (!mWindow->document()->landmarks(u.id).empty()) {
+    for (const UtteranceSummary &u : mWindow->document()->labels().utterances()) {
+        if (!mWindow->document()->landmarks().annotations(u.id).empty()) {
             mUtterance = u.id;
-            mFrame = mWindow->document()->landmarks(u.id).front().frame;
+            mFrame = mWindow->document()->landmarks().annotations(u.id).front().frame;
             break;
         }
     }
     QVERIFY(mUtterance);
-    mWindow->document()->setCurrentUtterance(mUtterance);
+    mWindow->document()->labels().setCurrentUtterance(mUtterance);
     mWindow->showEditor(QStringLiteral("landmarks"));
     mWindow->show();
     QVERIFY(QTest::qWaitForWindowExposed(mWindow.get()));
@@ -199,7 +202,7 @@ void test_LandmarksEditor::buildModelAndTheExplorerFollowsTheSliders()
     ModelEditor *editor = mWindow->modelEditor();
     QVERIFY(editor->buildButton()->isEnabled());
     QTest::mouseClick(editor->buildButton(), Qt::LeftButton);
-    QVERIFY(mWindow->document()->model());
+    QVERIFY(mWindow->document()->models().model());
     QVERIFY(!editor->sliders().empty());
     const QImage mean = editor->modelView()->image();
     QVERIFY(!mean.isNull());
@@ -236,9 +239,9 @@ void test_LandmarksEditor::aDamagedModelIsRefusedInTheModelEditor()
     init();
     mWindow->showEditor(QStringLiteral("model"));
     ModelEditor *editor = mWindow->modelEditor();
-    QVERIFY(!mWindow->document()->model());
-    QVERIFY2(mWindow->document()->modelError().contains(QStringLiteral("checksum")),
-             qPrintable(mWindow->document()->modelError()));
+    QVERIFY(!mWindow->document()->models().model());
+    QVERIFY2(mWindow->document()->models().modelError().contains(QStringLiteral("checksum")),
+             qPrintable(mWindow->document()->models().modelError()));
     QVERIFY(editor->statusText().contains(QStringLiteral("The stored model cannot be used.")));
     QVERIFY(editor->statusText().contains(QStringLiteral("(damaged) cannot be used: the stored appearance model is damaged")));
     QVERIFY(editor->sliders().empty());
@@ -251,7 +254,7 @@ void test_LandmarksEditor::aDamagedModelIsRefusedInTheModelEditor()
 void test_LandmarksEditor::editsAreRefusedWhileTrackingRunsAndCancelKeepsTheProject()
 {
     ProjectDocument *doc = mWindow->document();
-    QVERIFY(doc->model());
+    QVERIFY(doc->models().model());
     const LandmarkAnnotation before = stored(mFrame);
     const int steps = doc->undoStack()->count();
     QStringList errors;
@@ -316,7 +319,7 @@ void test_LandmarksEditor::editsAreRefusedWhileTrackingRunsAndCancelKeepsTheProj
 
 void test_LandmarksEditor::trackingChangesTheStatusColumn()
 {
-    if (!mWindow->document()->model()) {
+    if (!mWindow->document()->models().model()) {
         mWindow->showEditor(QStringLiteral("model"));
         QVERIFY(mWindow->modelEditor()->buildModel());
         mWindow->showEditor(QStringLiteral("landmarks"));
@@ -336,7 +339,7 @@ void test_LandmarksEditor::trackingChangesTheStatusColumn()
     mView->setFocus();
     QTest::keyClick(mView, Qt::Key_T, Qt::ControlModifier);
     const UtteranceSummary *s = nullptr;
-    for (const UtteranceSummary &u : mWindow->document()->utterances())
+    for (const UtteranceSummary &u : mWindow->document()->labels().utterances())
         if (u.id == mUtterance)
             s = &u;
     QVERIFY(s);
@@ -347,7 +350,7 @@ void test_LandmarksEditor::trackingChangesTheStatusColumn()
     QVERIFY(table->index(row, UtteranceTableModel::Status).data().toString().startsWith(QStringLiteral("tracked")));
     // A frame without annotation now shows its track.
     std::int64_t plain = 0;
-    while (mWindow->document()->landmarks(mUtterance, plain))
+    while (mWindow->document()->landmarks().annotation(mUtterance, plain))
         ++plain;
     mEditor->goToFrame(plain);
     QCOMPARE(mView->shape().size(), std::size_t(34));

@@ -1,6 +1,7 @@
 // The corpus editor: the table shows what the project holds, and opening a row switches
 // to the labelling editor on that utterance.
 
+#include "document/labelsfacet.h"
 #include "document/projectdocument.h"
 #include "dv/plugin/pluginmanager.h"
 #include "dv/store/corpusstore.h"
@@ -73,7 +74,7 @@ void test_CorpusEditor::doubleClickOpensTheLabellingEditor()
     QTest::mouseClick(table->viewport(), Qt::LeftButton, {}, cell.center());
     QTest::mouseDClick(table->viewport(), Qt::LeftButton, {}, cell.center());
     QCOMPARE(w.currentEditor(), static_cast<Editor *>(w.labellingEditor()));
-    QCOMPARE(w.document()->currentUtterance(), *dv::CorpusStore(w.document()->project()).findUtterance("swwp2s"));
+    QCOMPARE(w.document()->labels().currentUtterance(), *dv::CorpusStore(w.document()->project()).findUtterance("swwp2s"));
 }
 
 void test_CorpusEditor::aProjectThatFailsToOpenIsLeftUntouched()

@@ -1,6 +1,7 @@
 // The labelling editor driven with real mouse and key events; every edit is checked in
 // the project file itself, then undone and checked again.
 
+#include "document/labelsfacet.h"
 #include "document/projectdocument.h"
 #include "dv/plugin/pluginmanager.h"
 #include "dv/store/corpusstore.h"
@@ -58,7 +59,7 @@ void test_LabellingEditor::init()
     QVERIFY(mWindow->openProject(mPath));
     const auto id = dv::CorpusStore(mWindow->document()->project()).findUtterance("swwp2s");
     QVERIFY(id);
-    mWindow->document()->setCurrentUtterance(*id);
+    mWindow->document()->labels().setCurrentUtterance(*id);
     mWindow->showEditor(QStringLiteral("labelling"));
     mWindow->show();
     QVERIFY(QTest::qWaitForWindowExposed(mWindow.get()));
@@ -150,8 +151,8 @@ void test_LabellingEditor::enterAddsAndDeleteRemovesABoundary()
     const double mid = 0.5 * (before.intervals[std::size_t(iv)].start + before.intervals[std::size_t(iv)].end);
     const QPoint click(int(std::lround(mTimeline->timeToX(mid))), mTimeline->tierRect(kPhones).center().y());
     QTest::mouseClick(mTimeline, Qt::LeftButton, {}, click);
-    QCOMPARE(mWindow->document()->selection().tier, kPhones);
-    QCOMPARE(mWindow->document()->selection().interval, iv);
+    QCOMPARE(mWindow->document()->labels().selection().tier, kPhones);
+    QCOMPARE(mWindow->document()->labels().selection().interval, iv);
 
     QTest::keyClick(mTimeline, Qt::Key_Return);
     const Tier added = storedTier(kPhones);
@@ -160,7 +161,7 @@ void test_LabellingEditor::enterAddsAndDeleteRemovesABoundary()
     QCOMPARE(added.boundaryTime(iv + 1), at);
     QCOMPARE(added.intervals[std::size_t(iv)].label, std::string("ay"));
     QCOMPARE(added.intervals[std::size_t(iv + 1)].label, std::string());
-    QCOMPARE(mWindow->document()->selection().boundary, iv + 1); // the new boundary is selected
+    QCOMPARE(mWindow->document()->labels().selection().boundary, iv + 1); // the new boundary is selected
 
     // Delete removes the selected boundary and joins the labels.
     QTest::keyClick(mTimeline, Qt::Key_Delete);
@@ -169,7 +170,7 @@ void test_LabellingEditor::enterAddsAndDeleteRemovesABoundary()
     // Delete on a boundary between two labels joins them with a space.
     const QPoint onBoundary = boundaryPoint(kPhones, iv);
     QTest::mouseClick(mTimeline, Qt::LeftButton, {}, onBoundary);
-    QCOMPARE(mWindow->document()->selection().boundary, iv);
+    QCOMPARE(mWindow->document()->labels().selection().boundary, iv);
     QTest::keyClick(mTimeline, Qt::Key_Delete);
     const Tier joined = storedTier(kPhones);
     QCOMPARE(joined.intervals.size(), before.intervals.size() - 1);
@@ -235,7 +236,7 @@ void test_LabellingEditor::tabPlaysTheSelectionAndTheVideoFollows()
     QVERIFY(!video->image().isNull());
     // Stopped at the selection's end, the picture returns to the cursor, whose time the
     // timeline shows.
-    const double cursor = mWindow->document()->selection().cursor;
+    const double cursor = mWindow->document()->labels().selection().cursor;
     QCOMPARE(playback->position(), cursor);
     QCOMPARE(video->frameIndex(), TimeBase(25, 1).secondsToFrame(cursor));
     QVERIFY(video->frameIndex() != midWord);
@@ -244,7 +245,7 @@ void test_LabellingEditor::tabPlaysTheSelectionAndTheVideoFollows()
     playback->play(playback->duration() - 0.1);
     playback->advance(1.0);
     QVERIFY(!playback->isPlaying());
-    QCOMPARE(mWindow->document()->selection().cursor, playback->duration());
+    QCOMPARE(mWindow->document()->labels().selection().cursor, playback->duration());
     QCOMPARE(video->frameIndex(), TimeBase(25, 1).secondsToFrame(playback->duration()) - 1); // the last frame
 }
 

@@ -1,6 +1,7 @@
 // File > New Project from Sample Corpus: the project fills with synthetic utterances in
 // the background, opens in the labelling editor, and Cancel really cancels.
 
+#include "document/labelsfacet.h"
 #include "document/projectdocument.h"
 #include "dv/plugin/pluginmanager.h"
 #include "dv/store/corpusstore.h"
@@ -39,8 +40,8 @@ void test_SampleCorpusGui::makesAndOpensASyntheticProject()
     const QString path = dir.filePath(QStringLiteral("sample.dvproj"));
     QVERIFY(w.newProjectFromSample(path, 3, 5, QSize(320, 240)));
     QVERIFY(w.document());
-    QCOMPARE(w.document()->utterances().size(), std::size_t(3));
-    for (const UtteranceSummary &u : w.document()->utterances()) {
+    QCOMPARE(w.document()->labels().utterances().size(), std::size_t(3));
+    for (const UtteranceSummary &u : w.document()->labels().utterances()) {
         QVERIFY(u.synthetic);
         QCOMPARE(u.fps, TimeBase(30000, 1001));
     }
@@ -48,7 +49,7 @@ void test_SampleCorpusGui::makesAndOpensASyntheticProject()
     QCOMPARE(w.currentEditor(), static_cast<Editor *>(w.labellingEditor()));
     Playback *playback = w.labellingEditor()->playback();
     QVERIFY(playback->hasVideo());
-    const Utterance *u = w.document()->utterance(w.document()->currentUtterance());
+    const Utterance *u = w.document()->labels().utterance(w.document()->labels().currentUtterance());
     QVERIFY(u);
     QCOMPARE(u->tiers.tiers.size(), std::size_t(2));
     QVERIFY(!w.labellingEditor()->videoView()->image().isNull());
@@ -80,7 +81,7 @@ void test_SampleCorpusGui::cancelKeepsAnEmptyProject()
     QVERIFY(!w.newProjectFromSample(path, 200, 1, QSize(320, 240)));
     QVERIFY(w.document());
     QVERIFY(w.statusBar()->currentMessage().startsWith(QStringLiteral("Cancelled")));
-    QVERIFY(w.document()->utterances().empty());
+    QVERIFY(w.document()->labels().utterances().empty());
     auto reader = Project::open(path.toStdString(), OpenMode::ReadOnly);
     QCOMPARE(reader->integrityCheck(), std::string("ok"));
 }

@@ -5,6 +5,8 @@
 // frame under the mouse. The corpus is the synthetic sample (tracked here with a model
 // built from its ground truth).
 
+#include "document/labelsfacet.h"
+#include "document/modelsfacet.h"
 #include "document/projectdocument.h"
 #include "dv/pipeline/aamworkflow.h"
 #include "dv/plugin/pluginmanager.h"
@@ -115,9 +117,9 @@ void test_TimeAxis::linkedViewsShareOneSecondsToPixelsMapping()
     QString error;
     auto doc = ProjectDocument::open(mPath, &error);
     QVERIFY2(doc, qPrintable(error));
-    const UtteranceSummary first = doc->utterances().front();
-    doc->setCurrentUtterance(first.id);
-    const Utterance *u = doc->utterance(first.id);
+    const UtteranceSummary first = doc->labels().utterances().front();
+    doc->labels().setCurrentUtterance(first.id);
+    const Utterance *u = doc->labels().utterance(first.id);
     Playback playback;
     playback.load(*u);
 
@@ -206,8 +208,8 @@ void test_TimeAxis::anUnlinkedViewKeepsItsOwnView()
     QString error;
     auto doc = ProjectDocument::open(mPath, &error);
     QVERIFY2(doc, qPrintable(error));
-    const UtteranceSummary first = doc->utterances().front();
-    const Utterance *u = doc->utterance(first.id);
+    const UtteranceSummary first = doc->labels().utterances().front();
+    const Utterance *u = doc->labels().utterance(first.id);
     Playback playback;
     playback.load(*u);
     QWidget window;
@@ -241,8 +243,8 @@ void test_TimeAxis::clickingTheZoomedResidualPlotGoesToTheFrame()
     MainWindow window(&plugins);
     window.resize(1280, 860);
     QVERIFY(window.openProject(mPath));
-    const std::int64_t id = window.document()->utterances().front().id;
-    window.document()->setCurrentUtterance(id);
+    const std::int64_t id = window.document()->labels().utterances().front().id;
+    window.document()->labels().setCurrentUtterance(id);
     window.showEditor(QStringLiteral("landmarks"));
     window.show();
     QVERIFY(QTest::qWaitForWindowExposed(&window));
@@ -250,7 +252,7 @@ void test_TimeAxis::clickingTheZoomedResidualPlotGoesToTheFrame()
     QVERIFY(editor);
     ResidualPlot *plot = editor->residualPlot();
     QVERIFY(plot->isVisible());
-    QVERIFY(!window.document()->track(id).empty());
+    QVERIFY(!window.document()->models().track(id).empty());
 
     // Zoom into the plot's second half, then click a frame there.
     const TimeAxis *axis = plot->timeAxis();
@@ -258,7 +260,7 @@ void test_TimeAxis::clickingTheZoomedResidualPlotGoesToTheFrame()
     turnWheel(plot, QPoint(right - 40, plot->height() / 2), 4, Qt::ControlModifier);
     QVERIFY(axis->viewLength() < 0.5 * axis->duration());
     const std::int64_t target = plot->frameAt(TimeAxis::axisLeft() + (right - TimeAxis::axisLeft()) * 2 / 3);
-    QVERIFY(target > std::int64_t(window.document()->track(id).size()) / 2);
+    QVERIFY(target > std::int64_t(window.document()->models().track(id).size()) / 2);
     QVERIFY(target != editor->currentFrame());
     const QPoint click(plot->xOf(target), plot->height() / 2);
     QTest::mouseClick(plot, Qt::LeftButton, {}, click);

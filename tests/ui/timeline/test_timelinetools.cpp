@@ -3,6 +3,7 @@
 // the project file through a separate handle. Data: the real GRID clip swwp2s (25 fps).
 
 #include "commands/labelcommands.h"
+#include "document/labelsfacet.h"
 #include "document/projectdocument.h"
 #include "dv/store/corpusstore.h"
 #include "dv/store/project.h"
@@ -52,7 +53,7 @@ void test_TimelineTools::init()
     mDoc = ProjectDocument::open(mPath, &error);
     QVERIFY2(mDoc, qPrintable(error));
     mId = *CorpusStore(mDoc->project()).findUtterance("swwp2s");
-    mDoc->setCurrentUtterance(mId);
+    mDoc->labels().setCurrentUtterance(mId);
     mTool = std::make_unique<TierEditTool>(mDoc.get());
     mTool->setUtterance(mId);
 }
@@ -77,7 +78,7 @@ void test_TimelineTools::select(int tier, double cursor, int boundary)
     s.tier = tier;
     s.cursor = cursor;
     s.boundary = boundary;
-    mDoc->setSelection(s);
+    mDoc->labels().setSelection(s);
 }
 
 void test_TimelineTools::addBoundarySnapsToAFrameAndIsStored()
@@ -91,10 +92,10 @@ void test_TimelineTools::addBoundarySnapsToAFrameAndIsStored()
     const Tier after = storedTier(kWords);
     QCOMPARE(after.boundaryCount(), before.boundaryCount() + 1);
     const double at = kRate.snapToFrame(mid + 0.013);
-    const int b = mDoc->selection().boundary;
+    const int b = mDoc->labels().selection().boundary;
     QVERIFY(b > 0);
     QCOMPARE(after.boundaryTime(b), at);
-    QCOMPARE(mDoc->selection().cursor, at);
+    QCOMPARE(mDoc->labels().selection().cursor, at);
     QCOMPARE(mDoc->undoStack()->count(), 1);
     mDoc->undoStack()->undo();
     QCOMPARE(storedTier(kWords).boundaryCount(), before.boundaryCount());
@@ -103,7 +104,7 @@ void test_TimelineTools::addBoundarySnapsToAFrameAndIsStored()
     mTool->setSnapToFrames(false);
     select(kWords, mid + 0.013);
     QCOMPARE(mTool->addBoundaryAtCursor(), QString());
-    QCOMPARE(storedTier(kWords).boundaryTime(mDoc->selection().boundary), mid + 0.013);
+    QCOMPARE(storedTier(kWords).boundaryTime(mDoc->labels().selection().boundary), mid + 0.013);
 }
 
 void test_TimelineTools::editsThatCannotBeMadeSayWhyAndChangeNothing()
@@ -135,9 +136,9 @@ void test_TimelineTools::removeJoinsAndSelectsTheJoinedInterval()
     QCOMPARE(after.boundaryCount(), before.boundaryCount() - 1);
     QCOMPARE(after.intervals[2].start, before.intervals[2].start);
     QCOMPARE(after.intervals[2].end, before.intervals[3].end);
-    QCOMPARE(mDoc->selection().interval, 2);
-    QCOMPARE(mDoc->selection().start, before.intervals[2].start);
-    QCOMPARE(mDoc->selection().end, before.intervals[3].end);
+    QCOMPARE(mDoc->labels().selection().interval, 2);
+    QCOMPARE(mDoc->labels().selection().start, before.intervals[2].start);
+    QCOMPARE(mDoc->labels().selection().end, before.intervals[3].end);
     QVERIFY(after.intervals[2].label.find(left) != std::string::npos);
 }
 
@@ -147,7 +148,7 @@ void test_TimelineTools::nudgesOfOneRunMergeIntoOneStep()
     // Shift+Right from just before boundary 4 selects it and starts a run.
     select(kPhones, before.boundaryTime(4) - 0.001);
     QVERIFY(mTool->selectAdjacentBoundary(+1));
-    QCOMPARE(mDoc->selection().boundary, 4);
+    QCOMPARE(mDoc->labels().selection().boundary, 4);
     QCOMPARE(mTool->nudgeSelectedBoundary(+1), QString());
     QCOMPARE(mTool->nudgeSelectedBoundary(+1), QString());
     QCOMPARE(mDoc->undoStack()->count(), 1);
