@@ -28,6 +28,8 @@ add_library(dv_ui STATIC
   editors/corpuseditor.h
   editors/editor.cpp
   editors/editor.h
+  editors/editorregistry.cpp
+  editors/editorregistry.h
   editors/labellingeditor.cpp
   editors/labellingeditor.h
   editors/landmarkseditor.cpp

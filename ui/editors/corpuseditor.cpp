@@ -141,6 +141,7 @@ void CorpusEditor::importFiles()
 {
     if (!mDocument)
         return;
+    emit switchRequested(id());
     ImportDialog dialog(mDocument, mLabelIO, mWidget);
     if (dialog.exec() == QDialog::Accepted)
         emit statusMessage(dialog.resultSummary());

@@ -32,6 +32,7 @@ public:
 
     QTableView *table() const { return mTable; }
     QAction *importAction() const { return mImport; }
+    QList<QAction *> fileActions() const override { return {mImport}; }
 
     // Opens the import dialog (also from the main window's File menu).
     void importFiles();

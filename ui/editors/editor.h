@@ -8,6 +8,7 @@
 #include <QPointer>
 #include <QString>
 
+class QAction;
 class QDockWidget;
 class QToolBar;
 class QWidget;
@@ -31,6 +32,9 @@ public:
     virtual QWidget *widget() const = 0;
     virtual QList<QToolBar *> toolBars() const { return {}; }
     virtual QList<QDockWidget *> dockWidgets() const { return {}; }
+    // Actions the editor adds to the File menu (Import..., Export...), which work whichever
+    // editor is showing; the editor enables them and shows itself when they need it.
+    virtual QList<QAction *> fileActions() const { return {}; }
 
     // The document to work on; null when no project is open. The editor does not own it.
     virtual void setDocument(ProjectDocument *document) = 0;
@@ -38,6 +42,10 @@ public:
     // Called when the editor becomes the visible one, or stops being it.
     virtual void activate() { }
     virtual void deactivate() { }
+
+    // Plays the current utterance from its start, if the editor plays media (dvstudio
+    // --play); false when it does not.
+    virtual bool play() { return false; }
 
 protected:
     // Widgets the editor made and hands to the main window (which reparents and deletes

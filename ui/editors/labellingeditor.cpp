@@ -288,4 +288,12 @@ void LabellingEditor::exportLabels()
         emit statusMessage(tr("Wrote %1").arg(path));
 }
 
+bool LabellingEditor::play()
+{
+    if (!mDocument || !mDocument->labels().currentUtterance())
+        return false;
+    mPlayback->play(0);
+    return true;
+}
+
 } // namespace dv

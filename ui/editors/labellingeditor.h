@@ -33,6 +33,7 @@ public:
     QList<QToolBar *> toolBars() const override;
     void setDocument(ProjectDocument *document) override;
     void deactivate() override;
+    bool play() override;
 
     TimelineView *timeline() const { return mTimeline; }
     VideoView *videoView() const { return mVideo; }

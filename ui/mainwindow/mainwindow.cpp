@@ -9,11 +9,8 @@
 #include "dv/store/importer.h"
 #include "dv/plugin/labelio.h"
 #include "dv/plugin/pluginmanager.h"
-#include "editors/corpuseditor.h"
-#include "editors/labellingeditor.h"
-#include "editors/landmarkseditor.h"
-#include "editors/modeleditor.h"
-#include "media/playback.h"
+#include "editors/editor.h"
+#include "editors/editorregistry.h"
 #include "recentfiles.h"
 
 #include <QActionGroup>
@@ -47,16 +44,14 @@ MainWindow::MainWindow(PluginManager *plugins, QWidget *parent)
     , mUndoGroup(new QUndoGroup(this))
     , mUndoView(new QUndoView(mUndoGroup))
     , mEditorActions(new QActionGroup(this))
-    , mCorpus(new CorpusEditor(mLabelIO.get(), this))
-    , mLabelling(new LabellingEditor(mLabelIO.get(), this))
-    , mLandmarks(new LandmarksEditor(this))
-    , mModel(new ModelEditor(this))
 {
     initUiResources();
     setObjectName(QStringLiteral("mainWindow"));
     setCentralWidget(mStack);
     setWindowIcon(QIcon(QStringLiteral(":/dvstudio/icons/dvstudio.svg")));
-    mEditors = {mCorpus, mLabelling, mLandmarks, mModel};
+    const EditorContext context{mLabelIO.get(), plugins, this};
+    for (EditorFactory make : editorFactories())
+        mEditors.push_back(make(context));
     for (Editor *e : mEditors) {
         mStack->addWidget(e->widget());
         for (QToolBar *tb : e->toolBars()) {
@@ -112,13 +107,8 @@ void MainWindow::createMenus()
     mRecent = new RecentFiles(recent, this);
     connect(mRecent, &RecentFiles::openRequested, this, &MainWindow::openProject);
     file->addSeparator();
-    QAction *import
-        = file->addAction(QIcon::fromTheme(QStringLiteral("document-import")), tr("&Import..."), this, [this] {
-              showEditor(QStringLiteral("corpus"));
-              mCorpus->importFiles();
-          });
-    import->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_I));
-    mProjectActions << import;
+    for (Editor *e : mEditors)
+        file->addActions(e->fileActions());
     file->addSeparator();
     QAction *close = file->addAction(tr("&Close Project"), this, &MainWindow::closeProject);
     close->setShortcut(QKeySequence::Close);
@@ -318,7 +308,8 @@ void MainWindow::playFirstUtterance()
         return;
     mDocument->labels().setCurrentUtterance(mDocument->labels().utterances().front().id);
     showEditor(QStringLiteral("labelling"));
-    mLabelling->playback()->play(0);
+    if (mCurrent)
+        mCurrent->play();
 }
 
 void MainWindow::chooseAndCreateFromSample()

@@ -2,6 +2,8 @@
 // The main window: a shell that holds the open project, the editors (one per kind of
 // work), the undo history and the menus. The editors do the work.
 
+#include "editors/editor.h"
+
 #include <QMainWindow>
 
 #include <memory>
@@ -14,12 +16,8 @@ class QUndoView;
 
 namespace dv {
 
-class CorpusEditor;
 class Editor;
 class LabelIO;
-class LabellingEditor;
-class LandmarksEditor;
-class ModelEditor;
 class PluginManager;
 class ProjectDocument;
 class RecentFiles;
@@ -47,11 +45,18 @@ public:
     ProjectDocument *document() const { return mDocument.get(); }
     Editor *currentEditor() const { return mCurrent; }
     Editor *editor(const QString &id) const;
+    // The editor of type T (for tests and the shell's few editor-specific calls), or null.
+    template<class T>
+    T *editor() const
+    {
+        for (Editor *e : mEditors) {
+            if (auto *t = qobject_cast<T *>(e))
+                return t;
+        }
+        return nullptr;
+    }
+    const std::vector<Editor *> &editors() const { return mEditors; }
     void showEditor(const QString &id);
-    CorpusEditor *corpusEditor() const { return mCorpus; }
-    LabellingEditor *labellingEditor() const { return mLabelling; }
-    LandmarksEditor *landmarksEditor() const { return mLandmarks; }
-    ModelEditor *modelEditor() const { return mModel; }
     QUndoGroup *undoGroup() const { return mUndoGroup; }
 
 protected:
@@ -73,10 +78,6 @@ private:
     QUndoGroup *mUndoGroup;
     QUndoView *mUndoView;
     QActionGroup *mEditorActions;
-    CorpusEditor *mCorpus;
-    LabellingEditor *mLabelling;
-    LandmarksEditor *mLandmarks;
-    ModelEditor *mModel;
     std::vector<Editor *> mEditors;
     Editor *mCurrent = nullptr;
     RecentFiles *mRecent = nullptr;

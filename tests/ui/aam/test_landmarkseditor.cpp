@@ -103,7 +103,7 @@ void test_LandmarksEditor::init()
     mWindow->showEditor(QStringLiteral("landmarks"));
     mWindow->show();
     QVERIFY(QTest::qWaitForWindowExposed(mWindow.get()));
-    mEditor = mWindow->landmarksEditor();
+    mEditor = mWindow->editor<LandmarksEditor>();
     mView = mEditor->view();
     mEditor->goToFrame(mFrame);
     mView->fitToWindow();
@@ -199,7 +199,7 @@ void test_LandmarksEditor::rubberBandMovesPointsTogether()
 void test_LandmarksEditor::buildModelAndTheExplorerFollowsTheSliders()
 {
     mWindow->showEditor(QStringLiteral("model"));
-    ModelEditor *editor = mWindow->modelEditor();
+    ModelEditor *editor = mWindow->editor<ModelEditor>();
     QVERIFY(editor->buildButton()->isEnabled());
     QTest::mouseClick(editor->buildButton(), Qt::LeftButton);
     QVERIFY(mWindow->document()->models().model());
@@ -238,7 +238,7 @@ void test_LandmarksEditor::aDamagedModelIsRefusedInTheModelEditor()
     }
     init();
     mWindow->showEditor(QStringLiteral("model"));
-    ModelEditor *editor = mWindow->modelEditor();
+    ModelEditor *editor = mWindow->editor<ModelEditor>();
     QVERIFY(!mWindow->document()->models().model());
     QVERIFY2(mWindow->document()->models().modelError().contains(QStringLiteral("checksum")),
              qPrintable(mWindow->document()->models().modelError()));
@@ -321,10 +321,10 @@ void test_LandmarksEditor::trackingChangesTheStatusColumn()
 {
     if (!mWindow->document()->models().model()) {
         mWindow->showEditor(QStringLiteral("model"));
-        QVERIFY(mWindow->modelEditor()->buildModel());
+        QVERIFY(mWindow->editor<ModelEditor>()->buildModel());
         mWindow->showEditor(QStringLiteral("landmarks"));
     }
-    QAbstractItemModel *table = mWindow->corpusEditor()->table()->model();
+    QAbstractItemModel *table = mWindow->editor<CorpusEditor>()->table()->model();
     auto rowOf = [&] {
         for (int r = 0; r < table->rowCount(); ++r)
             if (table->index(r, 0).data(UtteranceTableModel::IdRole).toLongLong() == mUtterance)

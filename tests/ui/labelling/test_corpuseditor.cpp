@@ -34,7 +34,7 @@ void test_CorpusEditor::tableShowsTheCorpus()
     PluginManager plugins;
     MainWindow w(&plugins);
     QVERIFY(w.openProject(path));
-    QTableView *table = w.corpusEditor()->table();
+    QTableView *table = w.editor<CorpusEditor>()->table();
     QAbstractItemModel *model = table->model();
     QCOMPARE(model->rowCount(), 2);
     QStringList names;
@@ -63,7 +63,7 @@ void test_CorpusEditor::doubleClickOpensTheLabellingEditor()
     w.showEditor(QStringLiteral("corpus"));
     w.show();
     QVERIFY(QTest::qWaitForWindowExposed(&w));
-    QTableView *table = w.corpusEditor()->table();
+    QTableView *table = w.editor<CorpusEditor>()->table();
     int row = -1;
     for (int r = 0; r < table->model()->rowCount(); ++r) {
         if (table->model()->index(r, 0).data().toString() == QStringLiteral("swwp2s"))
@@ -73,7 +73,7 @@ void test_CorpusEditor::doubleClickOpensTheLabellingEditor()
     const QRect cell = table->visualRect(table->model()->index(row, 0));
     QTest::mouseClick(table->viewport(), Qt::LeftButton, {}, cell.center());
     QTest::mouseDClick(table->viewport(), Qt::LeftButton, {}, cell.center());
-    QCOMPARE(w.currentEditor(), static_cast<Editor *>(w.labellingEditor()));
+    QCOMPARE(w.currentEditor(), static_cast<Editor *>(w.editor<LabellingEditor>()));
     QCOMPARE(w.document()->labels().currentUtterance(), *dv::CorpusStore(w.document()->project()).findUtterance("swwp2s"));
 }
 

@@ -63,10 +63,10 @@ void test_LabellingEditor::init()
     mWindow->showEditor(QStringLiteral("labelling"));
     mWindow->show();
     QVERIFY(QTest::qWaitForWindowExposed(mWindow.get()));
-    mTimeline = mWindow->labellingEditor()->timeline();
+    mTimeline = mWindow->editor<LabellingEditor>()->timeline();
     QVERIFY(mTimeline);
     mTimeline->setSnapToFrames(false);
-    mWindow->labellingEditor()->playback()->setManualClock(true);
+    mWindow->editor<LabellingEditor>()->playback()->setManualClock(true);
 }
 
 void test_LabellingEditor::cleanup()
@@ -212,8 +212,8 @@ void test_LabellingEditor::doubleClickRenames()
 
 void test_LabellingEditor::tabPlaysTheSelectionAndTheVideoFollows()
 {
-    Playback *playback = mWindow->labellingEditor()->playback();
-    VideoView *video = mWindow->labellingEditor()->videoView();
+    Playback *playback = mWindow->editor<LabellingEditor>()->playback();
+    VideoView *video = mWindow->editor<LabellingEditor>()->videoView();
     const Tier words = storedTier(kWords);
     const Interval &with = words.intervals[3];
     QCOMPARE(with.label, std::string("with"));
@@ -273,8 +273,8 @@ void test_LabellingEditor::screenshots()
     const QImage labelling = dvtest::screenshot(mWindow.get(), QStringLiteral("labelling-editor"));
     QVERIFY(!labelling.isNull());
     // The video frame really is drawn: the video view is not a flat fill.
-    const QImage frame = mWindow->labellingEditor()->videoView()->grab().toImage();
-    const QRect r = mWindow->labellingEditor()->videoView()->imageRect();
+    const QImage frame = mWindow->editor<LabellingEditor>()->videoView()->grab().toImage();
+    const QRect r = mWindow->editor<LabellingEditor>()->videoView()->imageRect();
     QSet<QRgb> colours;
     for (int y = r.top(); y < r.bottom(); y += 7)
         for (int x = r.left(); x < r.right(); x += 7)

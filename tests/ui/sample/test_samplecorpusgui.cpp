@@ -46,18 +46,18 @@ void test_SampleCorpusGui::makesAndOpensASyntheticProject()
         QCOMPARE(u.fps, TimeBase(30000, 1001));
     }
     QVERIFY(QFileInfo::exists(dir.filePath(QStringLiteral("sample-sample/corpus.json"))));
-    QCOMPARE(w.currentEditor(), static_cast<Editor *>(w.labellingEditor()));
-    Playback *playback = w.labellingEditor()->playback();
+    QCOMPARE(w.currentEditor(), static_cast<Editor *>(w.editor<LabellingEditor>()));
+    Playback *playback = w.editor<LabellingEditor>()->playback();
     QVERIFY(playback->hasVideo());
     const Utterance *u = w.document()->labels().utterance(w.document()->labels().currentUtterance());
     QVERIFY(u);
     QCOMPARE(u->tiers.tiers.size(), std::size_t(2));
-    QVERIFY(!w.labellingEditor()->videoView()->image().isNull());
+    QVERIFY(!w.editor<LabellingEditor>()->videoView()->image().isNull());
     // Play a little with the test clock: the picture follows.
     playback->setManualClock(true);
     playback->play(0.5, 1.5);
     playback->advance(0.2);
-    QCOMPARE(w.labellingEditor()->videoView()->frameIndex(), TimeBase(30000, 1001).secondsToFrame(0.7));
+    QCOMPARE(w.editor<LabellingEditor>()->videoView()->frameIndex(), TimeBase(30000, 1001).secondsToFrame(0.7));
     playback->pause();
     dvtest::screenshot(&w, QStringLiteral("sample-labelling-editor"));
     // Reopening the file shows the same project.

@@ -1,0 +1,21 @@
+#include "editorregistry.h"
+
+#include "editors/corpuseditor.h"
+#include "editors/labellingeditor.h"
+#include "editors/landmarkseditor.h"
+#include "editors/modeleditor.h"
+
+namespace dv {
+
+const std::vector<EditorFactory> &editorFactories()
+{
+    static const std::vector<EditorFactory> factories{
+        [](const EditorContext &c) -> Editor * { return new CorpusEditor(c.labelIO, c.parent); },
+        [](const EditorContext &c) -> Editor * { return new LabellingEditor(c.labelIO, c.parent); },
+        [](const EditorContext &c) -> Editor * { return new LandmarksEditor(c.parent); },
+        [](const EditorContext &c) -> Editor * { return new ModelEditor(c.parent); },
+    };
+    return factories;
+}
+
+} // namespace dv
