@@ -4,27 +4,22 @@
 #include "dv/core/error.h"
 #include "dv/plugin/labelio.h"
 #include "dv/plugin/qtconvert.h"
+#include "dv/store/importer.h"
 
 #include <QApplication>
 #include <QCheckBox>
 #include <QDialogButtonBox>
 #include <QFileDialog>
 #include <QFileInfo>
-#include <QFutureWatcher>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
 #include <QMessageBox>
-#include <QProgressDialog>
 #include <QPushButton>
 #include <QSettings>
 #include <QTableWidget>
-#include <QTimer>
 #include <QVBoxLayout>
-#include <QtConcurrent/QtConcurrentRun>
 
-#include <atomic>
-#include <mutex>
 
 namespace dv {
 
@@ -169,40 +164,19 @@ bool ImportDialog::runImport()
     options.requireLabels = mRequireLabels->isChecked();
     options.external = mLabelIO->externalFormats();
 
-    // The import runs on a worker thread; the progress dialog polls what it reports.
-    std::atomic<double> fraction{0};
-    std::atomic<bool> cancel{false};
-    std::mutex stepMutex;
-    QString step;
-    auto progress = [&](double f, std::string_view s) {
-        fraction = f;
-        {
-            std::lock_guard lock(stepMutex);
-            step = toQString(s);
-        }
-        return !cancel.load();
-    };
-    QProgressDialog dialog(tr("Importing..."), tr("Cancel"), 0, 1000, this);
-    dialog.setWindowModality(Qt::WindowModal);
-    dialog.setMinimumDuration(300);
-    QFutureWatcher<ImportSummary> watcher;
-    QTimer poll;
-    connect(&poll, &QTimer::timeout, &dialog, [&] {
-        dialog.setValue(int(fraction.load() * 1000));
-        std::lock_guard lock(stepMutex);
-        dialog.setLabelText(tr("Importing %1...").arg(step));
-    });
-    connect(&dialog, &QProgressDialog::canceled, &dialog, [&] { cancel = true; });
-    QEventLoop loop;
-    connect(&watcher, &QFutureWatcher<ImportSummary>::finished, &loop, &QEventLoop::quit);
+    // One job on the document (busy from the first moment: no edit interleaves with the
+    // import's writes), with progress and Cancel; see ProjectDocument::runJob.
+    ImportSummary summary;
     const auto sources = mSources;
-    watcher.setFuture(QtConcurrent::run(
-        [this, sources, options, progress] { return mDocument->importSources(sources, options, progress); }));
-    poll.start(50);
-    loop.exec();
-    poll.stop();
-    dialog.reset();
-    const ImportSummary summary = watcher.result();
+    QString error;
+    const TaskResult result = mDocument->runJob(
+        this, tr("Importing..."),
+        [&](const ProgressCallback &progress) { summary = mDocument->importSources(sources, options, progress); },
+        &error);
+    if (result == TaskResult::Failed) {
+        summary.failed = std::max(summary.failed, 1);
+        summary.messages.push_back(toStdString(error));
+    }
     mDocument->reload();
 
     mResult = tr("Imported %n utterance(s)", nullptr, summary.imported);
