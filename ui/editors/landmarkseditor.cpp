@@ -152,10 +152,12 @@ LandmarksEditor::LandmarksEditor(QObject *parent)
     connect(mFrames, &QListWidget::itemActivated, this, [this](QListWidgetItem *item) {
         if (!mDocument)
             return;
+        // Read the item first: another utterance refills the list, deleting the item.
         const auto utt = item->data(UtteranceRole).toLongLong();
+        const auto frame = item->data(FrameRole).toLongLong();
         if (utt != mUtterance)
             mDocument->setCurrentUtterance(utt);
-        goToFrame(item->data(FrameRole).toLongLong());
+        goToFrame(frame);
     });
     connect(mFrames, &QListWidget::itemClicked, mFrames, &QListWidget::itemActivated);
     keepWidgets({mToolBar, mSplitter, mDock});
@@ -410,8 +412,15 @@ void LandmarksEditor::placeMeanShape()
         // The mean shape, placed where the nearest known shape of this utterance is.
         bool annotated = false;
         Shape2d near = currentShape(&annotated);
-        if (near.empty() && !mDocument->landmarks(mUtterance).empty())
-            near = mDocument->landmarks(mUtterance).front().points;
+        if (near.empty()) {
+            // The annotated frame closest in time, where the head most likely still is.
+            const LandmarkAnnotation *best = nullptr;
+            for (const LandmarkAnnotation &a : mDocument->landmarks(mUtterance))
+                if (!best || std::llabs(a.frame - mFrame) < std::llabs(best->frame - mFrame))
+                    best = &a;
+            if (best)
+                near = best->points;
+        }
         Similarity pose;
         if (!near.empty())
             m->model.shapeParams(near, &pose);

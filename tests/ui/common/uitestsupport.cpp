@@ -2,6 +2,7 @@
 
 #include "dv/io/labelfile.h"
 #include "dv/io/textgrid.h"
+#include "dv/sample/samplecorpus.h"
 #include "dv/store/importer.h"
 #include "dv/store/project.h"
 
@@ -59,6 +60,32 @@ QString makeGridProject(const QTemporaryDir &dir)
     if (summary.imported != 2)
         throw std::runtime_error("test project import failed: " + summary.briefReport());
     return QString::fromStdString(projectPath.string());
+}
+
+QString makeSampleProject(const QTemporaryDir &dir, int sentences)
+{
+    dv::sample::SampleCorpusOptions o;
+    o.outDir = std::filesystem::path(dir.path().toStdString()) / "corpus";
+    o.sentences = sentences;
+    o.speech = dv::sample::SpeechSource::Shipped;
+    dv::sample::generateSampleCorpus(o);
+    const auto projectPath = std::filesystem::path(dir.path().toStdString()) / "sample.dvproj";
+    auto project = dv::Project::create(projectPath);
+    dv::ImportOptions io;
+    io.synthetic = true;
+    const auto summary = dv::importSources(*project, dv::planFolderImport(o.outDir).sources, io);
+    if (summary.imported != sentences)
+        throw std::runtime_error("sample project import failed: " + summary.briefReport());
+    return QString::fromStdString(projectPath.string());
+}
+
+std::vector<dv::Shape2d> sampleGroundTruth(const QTemporaryDir &dir, const std::string &name)
+{
+    const auto csv = std::filesystem::path(dir.path().toStdString()) / "corpus" / (name + ".landmarks.csv");
+    std::vector<dv::Shape2d> shapes;
+    for (const auto &frame : dv::sample::readLandmarksCsv(csv))
+        shapes.emplace_back(frame.begin(), frame.end());
+    return shapes;
 }
 
 QImage screenshot(QWidget *widget, const QString &name)
