@@ -164,6 +164,13 @@ void LabellingEditor::setDocument(ProjectDocument *document)
         if (mDocument && !mPlayback->isPlaying())
             mPlayback->seek(mDocument->selection().cursor);
     });
+    // A track made (or an annotation changed) in the landmarks editor shows at once.
+    const auto refreshTrack = [this] {
+        if (mVideo && mVideo->frameIndex() >= 0)
+            showTrack(mVideo->frameIndex());
+    };
+    mConnections << connect(document, &ProjectDocument::tracksChanged, this, refreshTrack);
+    mConnections << connect(document, &ProjectDocument::landmarksChanged, this, refreshTrack);
     fillUtteranceBox();
     showUtterance(document->currentUtterance());
 }
