@@ -26,8 +26,9 @@ CorpusEditor::CorpusEditor(const LabelIO *labelIO, QObject *parent)
 {
     mToolBar->setObjectName(QStringLiteral("corpusToolBar"));
     mImport = mToolBar->addAction(QIcon::fromTheme(QStringLiteral("document-import")), tr("&Import..."));
+    // No shortcut here: Ctrl+I belongs to File > Import..., which does the same. The key
+    // on both made it ambiguous, so Ctrl+I did nothing while the corpus editor was shown.
     mImport->setToolTip(tr("Import videos, audio and label files into the project"));
-    mImport->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_I));
     connect(mImport, &QAction::triggered, this, &CorpusEditor::importFiles);
     mOpen = mToolBar->addAction(QIcon::fromTheme(QStringLiteral("document-edit")), tr("&Label Utterance"));
     mOpen->setToolTip(tr("Open the selected utterance in the labelling editor"));
