@@ -28,6 +28,8 @@ CorpusEditor::CorpusEditor(const LabelIO *labelIO, QObject *parent)
     mToolBar->setObjectName(QStringLiteral("corpusToolBar"));
     mImport = mToolBar->addAction(QIcon::fromTheme(QStringLiteral("document-import")), tr("&Import..."));
     mImport->setToolTip(tr("Import videos, audio and label files into the project"));
+    // One action in the toolbar and in File (fileActions()): a second action with the
+    // same key would make Ctrl+I ambiguous, and Qt would ignore it.
     mImport->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_I));
     connect(mImport, &QAction::triggered, this, &CorpusEditor::importFiles);
     mOpen = mToolBar->addAction(QIcon::fromTheme(QStringLiteral("document-edit")), tr("&Label Utterance"));

@@ -167,6 +167,13 @@ void LabellingEditor::setDocument(ProjectDocument *document)
         if (mDocument && !mPlayback->isPlaying())
             mPlayback->seek(mDocument->labels().selection().cursor);
     });
+    // A track made (or an annotation changed) in the landmarks editor shows at once.
+    const auto refreshTrack = [this] {
+        if (mVideo && mVideo->frameIndex() >= 0)
+            showTrack(mVideo->frameIndex());
+    };
+    mConnections << connect(&document->models(), &ModelsFacet::tracksChanged, this, refreshTrack);
+    mConnections << connect(&document->landmarks(), &LandmarksFacet::landmarksChanged, this, refreshTrack);
     fillUtteranceBox();
     showUtterance(document->labels().currentUtterance());
 }
