@@ -317,10 +317,11 @@ void TimelineView::paintOverlays(QPainter &p)
         p.drawLine(QPointF(px, 0), QPointF(px, bottom));
     }
     p.restore();
-    // Cursor time in the gutter under the rows.
-    p.setPen(timelinecolors::cursor);
+    // The cursor's time in the gutter under the rows; the playhead's while playing.
+    const bool playing = mPlayback->isPlaying();
+    p.setPen(playing ? timelinecolors::playhead : timelinecolors::cursor);
     p.drawText(QRect(6, bottom + 2, TimeAxis::kGutter - 12, 18), Qt::AlignLeft | Qt::AlignVCenter,
-               QStringLiteral("%1 s").arg(sel.cursor, 0, 'f', 3));
+               QStringLiteral("%1 s").arg(playing ? mPlayback->position() : sel.cursor, 0, 'f', 3));
 }
 
 // ---------------------------------------------------------------- mouse

@@ -5,6 +5,7 @@
 #include "dv/store/database.h"
 #include "dv/store/project.h"
 
+#include <cmath>
 #include <cstdio>
 #include <set>
 
@@ -257,6 +258,44 @@ std::optional<std::int64_t> CorpusStore::findUtterance(std::string_view name) co
     return st.integer(0);
 }
 
+namespace {
+
+// A stored value that no DV Studio writes: the project is damaged (or edited by hand), and
+// the utterance is refused rather than handed to views and steps that trust it.
+[[noreturn]] void damaged(const std::string &file, const std::string &utterance, const std::string &what)
+{
+    throw Error(file, 0, "utterance \"" + utterance + "\" is damaged: " + what);
+}
+
+bool finiteTime(double t)
+{
+    return std::isfinite(t) && t >= 0;
+}
+
+// The tier invariants every reader and editor relies on (tier.h): finite times inside
+// [xmin, xmax], intervals in order and not overlapping, points in order.
+void checkTier(const std::string &file, const std::string &utterance, const Tier &t)
+{
+    const std::string name = "tier \"" + t.name + "\" ";
+    if (!finiteTime(t.xmin) || !std::isfinite(t.xmax) || t.xmax < t.xmin)
+        damaged(file, utterance, name + "has an invalid time range");
+    double last = t.xmin;
+    for (const Interval &iv : t.intervals) {
+        if (!std::isfinite(iv.start) || !std::isfinite(iv.end) || iv.start < last - 1e-9 || iv.end < iv.start
+            || iv.end > t.xmax + 1e-9)
+            damaged(file, utterance, name + "has an interval out of order or out of range");
+        last = iv.end;
+    }
+    last = t.xmin;
+    for (const Point &pt : t.points) {
+        if (!std::isfinite(pt.time) || pt.time < last - 1e-9 || pt.time > t.xmax + 1e-9)
+            damaged(file, utterance, name + "has a point out of order or out of range");
+        last = pt.time;
+    }
+}
+
+} // namespace
+
 Utterance CorpusStore::loadUtterance(std::int64_t id) const
 {
     const std::string file = mProject->path().string();
@@ -284,6 +323,8 @@ Utterance CorpusStore::loadUtterance(std::int64_t id) const
         u.height = int(st.integer(10));
         u.transcript = st.text(11);
         u.synthetic = st.integer(12) != 0;
+        if (u.frameCount < 0 || !finiteTime(u.duration) || u.width < 0 || u.height < 0)
+            damaged(file, u.name, "negative or non-finite frame count, duration or frame size");
     }
     Statement tiers(db, "SELECT id, name, kind, xmin, xmax FROM tiers WHERE utterance_id = ?1 ORDER BY position");
     tiers.bind(1, id);
@@ -294,7 +335,10 @@ Utterance CorpusStore::loadUtterance(std::int64_t id) const
         Tier t;
         const std::int64_t tierId = tiers.integer(0);
         t.name = tiers.text(1);
-        t.kind = tiers.integer(2) == 0 ? TierKind::Interval : TierKind::Point;
+        const std::int64_t kind = tiers.integer(2);
+        if (kind != 0 && kind != 1)
+            damaged(file, u.name, "tier \"" + t.name + "\" has unknown kind " + std::to_string(kind));
+        t.kind = kind == 0 ? TierKind::Interval : TierKind::Point;
         t.xmin = tiers.real(3);
         t.xmax = tiers.real(4);
         if (t.isInterval()) {
@@ -308,6 +352,7 @@ Utterance CorpusStore::loadUtterance(std::int64_t id) const
                 t.points.push_back({pts.real(0), pts.text(1)});
             pts.reset();
         }
+        checkTier(file, u.name, t);
         if (first) {
             u.tiers.xmin = t.xmin;
             u.tiers.xmax = t.xmax;

@@ -497,7 +497,7 @@ TEST(Project, ModulesMigrateOnTheirOwnAndRefuseNewerFormats)
         // Read-only: an older module is refused; a module the file lacks reads as absent.
         auto r = Project::open(path, OpenMode::ReadOnly);
         EXPECT_NE(messageOf([&] { r->ensureSchema(v2); }).find("older gadgets format 1"), std::string::npos);
-        EXPECT_NO_THROW(dv::LandmarkStore(*r));
+        EXPECT_NO_THROW(dv::LandmarkStore{*r});
         EXPECT_TRUE(dv::LandmarkStore(*r).landmarks(1).empty());
         EXPECT_FALSE(r->hasModule("landmarks"));
     }
@@ -564,4 +564,39 @@ TEST(Project, DamagedShapesAndTracksAreRefusedNotRead)
                               {1, {{1, 2}}, {0.5, 1.5}, 0.1, false, false, false}});
     p->database().exec("UPDATE tracks SET params = X'000000000000E03F' WHERE frame = 1");
     EXPECT_NE(messageOf([&] { tracks.track(id, mid); }).find("sizes differ"), std::string::npos);
+}
+
+// Values of the right type that no DV Studio writes (a hand-edited or damaged file): the
+// utterance is refused with a message naming it and what is wrong, never handed on.
+TEST(Project, WellTypedButImpossibleUtteranceValuesAreRefused)
+{
+    dvtest::TempDir dir;
+    auto p = Project::create(dir / "p.dvproj");
+    const auto id = dv::CorpusStore(*p).addUtterance(makeUtterance("s1"));
+    const dv::CorpusStore corpus(*p);
+    ASSERT_NO_THROW(corpus.loadUtterance(id));
+    auto refusedFor = [&](const char *damage, const char *undo, const std::string &expected) {
+        p->database().exec(damage);
+        const std::string message = messageOf([&] { corpus.loadUtterance(id); });
+        EXPECT_NE(message.find("utterance \"s1\" is damaged"), std::string::npos) << damage << ": " << message;
+        EXPECT_NE(message.find(expected), std::string::npos) << damage << ": " << message;
+        p->database().exec(undo);
+        EXPECT_NO_THROW(corpus.loadUtterance(id)) << undo;
+    };
+    refusedFor("UPDATE utterances SET frame_count = -5", "UPDATE utterances SET frame_count = 0",
+               "negative or non-finite");
+    refusedFor("UPDATE utterances SET duration = 9e999", "UPDATE utterances SET duration = 1.0", "non-finite");
+    // The schema's CHECK stops kind 7 being written; a file edited without it still loads here.
+    refusedFor("PRAGMA ignore_check_constraints = ON; UPDATE tiers SET kind = 7 WHERE position = 1; "
+               "PRAGMA ignore_check_constraints = OFF",
+               "PRAGMA ignore_check_constraints = ON; UPDATE tiers SET kind = 0 WHERE position = 1; "
+               "PRAGMA ignore_check_constraints = OFF",
+               "unknown kind 7");
+    refusedFor("UPDATE intervals SET \"end\" = 9e999 WHERE idx = 2 AND tier_id = (SELECT id FROM tiers WHERE position = 1)",
+               "UPDATE intervals SET \"end\" = (SELECT start FROM intervals i WHERE i.tier_id = intervals.tier_id "
+               "AND i.idx = 3) WHERE idx = 2 AND tier_id = (SELECT id FROM tiers WHERE position = 1)",
+               "out of order or out of range");
+    refusedFor("UPDATE tiers SET xmax = -1 WHERE position = 0", "UPDATE tiers SET xmax = (SELECT xmax FROM tiers "
+                                                                 "WHERE position = 1) WHERE position = 0",
+               "invalid time range");
 }
