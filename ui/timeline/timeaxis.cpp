@@ -92,4 +92,33 @@ bool TimeAxis::wheel(QWheelEvent *event, int width)
     return true;
 }
 
+AxisLink::AxisLink(QObject *view, std::function<void()> changed)
+    : mView(view)
+    , mOwn(new TimeAxis(view))
+    , mAxis(mOwn)
+    , mChanged(std::move(changed))
+{
+    // Not mChanged() here: the view is still being constructed.
+    mOnChange = QObject::connect(mAxis, &TimeAxis::viewChanged, mView, [this] { mChanged(); });
+}
+
+void AxisLink::link(TimeAxis *axis)
+{
+    if (!axis)
+        axis = mOwn;
+    if (axis == mAxis)
+        return;
+    QObject::disconnect(mOnChange);
+    QObject::disconnect(mOnDestroyed);
+    mAxis = axis;
+    mOnChange = QObject::connect(mAxis, &TimeAxis::viewChanged, mView, [this] { mChanged(); });
+    if (mAxis != mOwn) {
+        mOnDestroyed = QObject::connect(mAxis, &QObject::destroyed, mView, [this] {
+            mAxis = nullptr;
+            link(nullptr);
+        });
+    }
+    mChanged();
+}
+
 } // namespace dv

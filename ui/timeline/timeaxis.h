@@ -14,6 +14,7 @@
 #include <QObject>
 
 #include <cstdint>
+#include <functional>
 
 class QWheelEvent;
 
@@ -72,6 +73,27 @@ private:
     TimeBase mRate{30, 1};
     double mStart = 0;
     double mEnd = 1;
+};
+
+// How a view holds its axis: its own (a child of the view) until linked to another, and
+// its own again when that one is destroyed. `changed` runs on every change of the view
+// range and on each relink (not on construction).
+class AxisLink
+{
+public:
+    AxisLink(QObject *view, std::function<void()> changed);
+    TimeAxis *axis() const { return mAxis; }
+    TimeAxis *ownAxis() const { return mOwn; }
+    // Links to `axis` (not owned); null goes back to the view's own.
+    void link(TimeAxis *axis);
+
+private:
+    QObject *mView;
+    TimeAxis *mOwn;
+    TimeAxis *mAxis = nullptr;
+    std::function<void()> mChanged;
+    QMetaObject::Connection mOnChange;
+    QMetaObject::Connection mOnDestroyed;
 };
 
 } // namespace dv

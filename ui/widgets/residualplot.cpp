@@ -12,36 +12,18 @@ namespace dv {
 
 ResidualPlot::ResidualPlot(QWidget *parent)
     : QWidget(parent)
-    , mOwnAxis(new TimeAxis(this))
+    , mLink(this, [this] { update(); })
 {
     setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
     mData.name = tr("fit residual");
     mData.empty = tr("Not tracked yet");
-    setTimeAxis(mOwnAxis);
-}
-
-void ResidualPlot::setTimeAxis(TimeAxis *axis)
-{
-    if (!axis)
-        axis = mOwnAxis;
-    if (axis == mAxis)
-        return;
-    if (mAxis)
-        disconnect(mAxis, nullptr, this, nullptr);
-    mAxis = axis;
-    connect(mAxis, &TimeAxis::viewChanged, this, qOverload<>(&QWidget::update));
-    connect(mAxis, &QObject::destroyed, this, [this] {
-        mAxis = nullptr;
-        setTimeAxis(mOwnAxis);
-    });
-    update();
 }
 
 void ResidualPlot::showFrames(TimeBase rate, qint64 frameCount)
 {
     mFrameCount = std::max<qint64>(0, frameCount);
-    mAxis->setFrameRate(rate);
-    mAxis->setDuration(double(std::max<qint64>(1, mFrameCount)) * rate.frameDuration());
+    mLink.axis()->setFrameRate(rate);
+    mLink.axis()->setDuration(double(std::max<qint64>(1, mFrameCount)) * rate.frameDuration());
 }
 
 void ResidualPlot::setResiduals(std::vector<double> residuals, std::vector<bool> flagged, std::vector<bool> annotated,
@@ -62,20 +44,20 @@ void ResidualPlot::setCurrentFrame(qint64 frame)
 
 int ResidualPlot::xOf(qint64 frame) const
 {
-    return int(std::lround(mAxis->toX(mAxis->frameRate().frameToSeconds(frame), width())));
+    return int(std::lround(mLink.axis()->toX(mLink.axis()->frameRate().frameToSeconds(frame), width())));
 }
 
 qint64 ResidualPlot::frameAt(int x) const
 {
     const qint64 last = std::max<qint64>(0, std::max<qint64>(mFrameCount, qint64(mData.values.size())) - 1);
-    return std::clamp<qint64>(mAxis->frameRate().nearestFrame(mAxis->toSeconds(x, width())), 0, last);
+    return std::clamp<qint64>(mLink.axis()->frameRate().nearestFrame(mLink.axis()->toSeconds(x, width())), 0, last);
 }
 
 void ResidualPlot::paintEvent(QPaintEvent *)
 {
     QPainter p(this);
     p.fillRect(rect(), timelinecolors::background);
-    FramePlotRow(mData, height()).paint(p, {*mAxis, width(), rect()});
+    FramePlotRow(mData, height()).paint(p, {*mLink.axis(), width(), rect()});
     if (mData.values.empty())
         return;
     const int x = xOf(mCurrent);
@@ -99,7 +81,7 @@ void ResidualPlot::mouseMoveEvent(QMouseEvent *event)
 
 void ResidualPlot::wheelEvent(QWheelEvent *event)
 {
-    if (mAxis->wheel(event, width()))
+    if (mLink.axis()->wheel(event, width()))
         event->accept();
     else
         QWidget::wheelEvent(event);

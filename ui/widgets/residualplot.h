@@ -5,6 +5,7 @@
 // Ctrl+wheel zooms, the wheel scrolls, and clicking (or dragging) goes to a frame.
 
 #include "dv/core/timebase.h"
+#include "timeline/timeaxis.h"
 #include "timeline/timelinerows.h"
 
 #include <QWidget>
@@ -13,8 +14,6 @@
 
 namespace dv {
 
-class TimeAxis;
-
 class ResidualPlot : public QWidget
 {
     Q_OBJECT
@@ -22,9 +21,9 @@ class ResidualPlot : public QWidget
 public:
     explicit ResidualPlot(QWidget *parent = nullptr);
 
-    TimeAxis *timeAxis() const { return mAxis; }
+    TimeAxis *timeAxis() const { return mLink.axis(); }
     // Links the plot to `axis` (not owned); null goes back to the plot's own.
-    void setTimeAxis(TimeAxis *axis);
+    void setTimeAxis(TimeAxis *axis) { mLink.link(axis); }
 
     // The utterance's video: its rate and number of frames, which set the axis's extent.
     void showFrames(TimeBase rate, qint64 frameCount);
@@ -49,8 +48,7 @@ protected:
     void wheelEvent(QWheelEvent *event) override;
 
 private:
-    TimeAxis *mOwnAxis;
-    TimeAxis *mAxis = nullptr;
+    AxisLink mLink;
     FramePlotRow::Data mData;
     qint64 mFrameCount = 0;
     qint64 mCurrent = 0;

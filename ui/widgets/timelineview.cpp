@@ -31,8 +31,7 @@ TimelineView::TimelineView(ProjectDocument *document, Playback *playback, QWidge
     : QWidget(parent)
     , mDocument(document)
     , mPlayback(playback)
-    , mOwnAxis(new TimeAxis(this))
-    , mAxis(nullptr)
+    , mLink(this, [this] { onViewChanged(); })
     , mScroll(new QScrollBar(Qt::Horizontal, this))
     , mEdits(document)
     , mEditor(new QLineEdit(this))
@@ -42,12 +41,11 @@ TimelineView::TimelineView(ProjectDocument *document, Playback *playback, QWidge
     setAttribute(Qt::WA_OpaquePaintEvent);
     mEditor->hide();
     mEditor->installEventFilter(this);
-    setTimeAxis(mOwnAxis);
     connect(mScroll, &QScrollBar::valueChanged, this, [this](int v) {
         if (mUpdatingScroll)
             return;
         const double start = double(v) / kScrollUnit;
-        mAxis->setView(start, start + mAxis->viewLength());
+        axis()->setView(start, start + axis()->viewLength());
     });
     connect(&document->labels(), &LabelsFacet::tierChanged, this, [this](std::int64_t id, int) {
         if (id == mEdits.utteranceId())
@@ -60,23 +58,6 @@ TimelineView::TimelineView(ProjectDocument *document, Playback *playback, QWidge
     });
 }
 
-void TimelineView::setTimeAxis(TimeAxis *axis)
-{
-    if (!axis)
-        axis = mOwnAxis;
-    if (axis == mAxis)
-        return;
-    if (mAxis)
-        disconnect(mAxis, nullptr, this, nullptr);
-    mAxis = axis;
-    connect(mAxis, &TimeAxis::viewChanged, this, &TimelineView::onViewChanged);
-    connect(mAxis, &QObject::destroyed, this, [this] {
-        mAxis = nullptr;
-        setTimeAxis(mOwnAxis);
-    });
-    onViewChanged();
-}
-
 void TimelineView::showUtterance(std::int64_t id)
 {
     finishRename(false);
@@ -85,8 +66,8 @@ void TimelineView::showUtterance(std::int64_t id)
     mEdits.setUtterance(id);
     mPeaks = mPlayback->hasAudio() ? waveformPyramid(mPlayback->audio()) : std::vector<WaveformPeaks>{};
     if (const Utterance *u = utterance())
-        mAxis->setFrameRate(u->fps);
-    mAxis->setDuration(mEdits.duration());
+        axis()->setFrameRate(u->fps);
+    axis()->setDuration(mEdits.duration());
     updateGeometry();
     update();
 }
@@ -107,12 +88,12 @@ void TimelineView::report(const QString &error)
 
 double TimelineView::timeToX(double seconds) const
 {
-    return mAxis->toX(seconds, width());
+    return axis()->toX(seconds, width());
 }
 
 double TimelineView::xToTime(double x) const
 {
-    return mAxis->toSeconds(x, width());
+    return axis()->toSeconds(x, width());
 }
 
 QRect TimelineView::rulerRect() const
@@ -178,22 +159,22 @@ QSize TimelineView::minimumSizeHint() const
 
 double TimelineView::viewStart() const
 {
-    return mAxis->viewStart();
+    return axis()->viewStart();
 }
 
 double TimelineView::viewEnd() const
 {
-    return mAxis->viewEnd();
+    return axis()->viewEnd();
 }
 
 void TimelineView::setView(double start, double end)
 {
-    mAxis->setView(start, end);
+    axis()->setView(start, end);
 }
 
 void TimelineView::zoomBy(double factor, double anchor)
 {
-    mAxis->zoomBy(factor, anchor);
+    axis()->zoomBy(factor, anchor);
 }
 
 void TimelineView::zoomIn()
@@ -208,7 +189,7 @@ void TimelineView::zoomOut()
 
 void TimelineView::zoomToAll()
 {
-    mAxis->zoomToAll();
+    axis()->zoomToAll();
 }
 
 void TimelineView::zoomToSelection()
@@ -230,12 +211,12 @@ void TimelineView::onViewChanged()
 void TimelineView::updateScrollBar()
 {
     mUpdatingScroll = true;
-    const double length = mAxis->viewLength();
-    const double total = mAxis->duration();
+    const double length = axis()->viewLength();
+    const double total = axis()->duration();
     mScroll->setRange(0, int(std::max(0.0, total - length) * kScrollUnit));
     mScroll->setPageStep(int(length * kScrollUnit));
     mScroll->setSingleStep(std::max(1, int(length * kScrollUnit / 10)));
-    mScroll->setValue(int(mAxis->viewStart() * kScrollUnit));
+    mScroll->setValue(int(axis()->viewStart() * kScrollUnit));
     mScroll->setVisible(length < total - 1e-9);
     mUpdatingScroll = false;
 }
@@ -243,7 +224,7 @@ void TimelineView::updateScrollBar()
 void TimelineView::followPlayhead(double seconds)
 {
     if (mPlayback->isPlaying())
-        mAxis->ensureVisible(seconds, 0.05);
+        axis()->ensureVisible(seconds, 0.05);
 }
 
 void TimelineView::resizeEvent(QResizeEvent *)
@@ -268,9 +249,9 @@ void TimelineView::paintEvent(QPaintEvent *)
         return;
     }
     const int w = width();
-    RulerRow().paint(p, {*mAxis, w, rulerRect()});
+    RulerRow().paint(p, {*axis(), w, rulerRect()});
     if (!mPeaks.empty())
-        WaveformRow(mPlayback->audio(), mPeaks).paint(p, {*mAxis, w, waveformRect()});
+        WaveformRow(mPlayback->audio(), mPeaks).paint(p, {*axis(), w, waveformRect()});
     const LabelSelection &sel = mDocument->labels().selection();
     for (int i = 0; i < int(u->tiers.tiers.size()); ++i) {
         TierRow::Highlight h;
@@ -282,9 +263,9 @@ void TimelineView::paintEvent(QPaintEvent *)
             // During a drag, draw the tier as it will be when the mouse is released.
             h.boundary = mDrag.boundary();
             const Tier preview = mDrag.preview();
-            TierRow(preview, h).paint(p, {*mAxis, w, tierRect(i)});
+            TierRow(preview, h).paint(p, {*axis(), w, tierRect(i)});
         } else {
-            TierRow(u->tiers.tiers[std::size_t(i)], h).paint(p, {*mAxis, w, tierRect(i)});
+            TierRow(u->tiers.tiers[std::size_t(i)], h).paint(p, {*axis(), w, tierRect(i)});
         }
     }
     if (u->tiers.tiers.empty()) {
@@ -426,7 +407,7 @@ void TimelineView::mouseDoubleClickEvent(QMouseEvent *event)
 
 void TimelineView::wheelEvent(QWheelEvent *event)
 {
-    if (mAxis->wheel(event, width()))
+    if (axis()->wheel(event, width()))
         event->accept();
     else
         QWidget::wheelEvent(event);
@@ -499,18 +480,18 @@ void TimelineView::keyPressEvent(QKeyEvent *event)
         if (t && t->isInterval())
             sel.interval = t->intervalAt(sel.cursor);
         mDocument->labels().setSelection(sel);
-        mAxis->ensureVisible(sel.cursor);
+        axis()->ensureVisible(sel.cursor);
         return;
     }
     case Qt::Key_Home:
         sel.cursor = 0;
         mDocument->labels().setSelection(sel);
-        mAxis->ensureVisible(0, 0);
+        axis()->ensureVisible(0, 0);
         return;
     case Qt::Key_End:
         sel.cursor = duration;
         mDocument->labels().setSelection(sel);
-        mAxis->ensureVisible(duration, 1);
+        axis()->ensureVisible(duration, 1);
         return;
     default:
         QWidget::keyPressEvent(event);

@@ -14,6 +14,7 @@
 // Alt+Left/Right nudge the selected boundary by a frame.
 
 #include "dv/media/audio.h"
+#include "timeline/timeaxis.h"
 #include "timeline/timelinetools.h"
 
 #include <QPointer>
@@ -29,7 +30,6 @@ namespace dv {
 
 class Playback;
 class ProjectDocument;
-class TimeAxis;
 
 class TimelineView : public QWidget
 {
@@ -42,9 +42,9 @@ public:
     void showUtterance(std::int64_t id);
 
     // The time axis this view draws on (its own until linked to another's).
-    TimeAxis *timeAxis() const { return mAxis; }
-    // Links the view to `axis` (not owned; must outlive the view, or be reset first).
-    void setTimeAxis(TimeAxis *axis);
+    TimeAxis *timeAxis() const { return mLink.axis(); }
+    // Links the view to `axis` (not owned); null goes back to the view's own.
+    void setTimeAxis(TimeAxis *axis) { mLink.link(axis); }
 
     double viewStart() const;
     double viewEnd() const;
@@ -110,8 +110,8 @@ private:
 
     ProjectDocument *mDocument;
     Playback *mPlayback;
-    TimeAxis *mOwnAxis;
-    TimeAxis *mAxis;
+    AxisLink mLink;
+    TimeAxis *axis() const { return mLink.axis(); }
     std::vector<WaveformPeaks> mPeaks;
     QScrollBar *mScroll;
     bool mUpdatingScroll = false;

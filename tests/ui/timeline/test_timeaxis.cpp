@@ -10,8 +10,6 @@
 #include "document/projectdocument.h"
 #include "dv/pipeline/aamworkflow.h"
 #include "dv/plugin/pluginmanager.h"
-#include "dv/sample/samplecorpus.h"
-#include "dv/store/importer.h"
 #include "dv/store/project.h"
 #include "editors/landmarkseditor.h"
 #include "mainwindow/mainwindow.h"
@@ -90,58 +88,71 @@ private slots:
 private:
     QTemporaryDir mDir;
     QString mPath;
-    std::int64_t mUtterance = 0;
+    struct Views;
 };
 
 void test_TimeAxis::initTestCase()
 {
-    sample::SampleCorpusOptions o;
-    o.outDir = mDir.filePath(QStringLiteral("corpus")).toStdString();
-    o.sentences = 2;
-    o.speech = sample::SpeechSource::Shipped;
-    sample::generateSampleCorpus(o);
-    mPath = mDir.filePath(QStringLiteral("sample.dvproj"));
-    auto p = Project::create(mPath.toStdString());
-    ImportOptions io;
-    io.synthetic = true;
-    QCOMPARE(importSources(*p, planFolderImport(o.outDir).sources, io).imported, 2);
+    mPath = dvtest::makeSampleProject(mDir, 2);
+    auto p = Project::open(mPath.toStdString());
     QCOMPARE(pipeline::annotateFromGroundTruth(*p, 8), 8);
-    aam::AamBuildOptions build;
-    const pipeline::ProjectModel model = pipeline::buildProjectModel(*p, build);
-    const auto summary = pipeline::trackProject(*p, model, {});
-    QVERIFY(summary.frames > 0);
+    const pipeline::ProjectModel model = pipeline::buildProjectModel(*p, aam::AamBuildOptions{});
+    QVERIFY(pipeline::trackProject(*p, model, {}).frames > 0);
 }
+
+// A timeline over a residual plot (and, when linked, a test strip) on the first utterance,
+// each on `axis` when given, else on its own.
+struct test_TimeAxis::Views
+{
+    std::unique_ptr<ProjectDocument> doc;
+    const Utterance *u = nullptr;
+    Playback playback;
+    QWidget window;
+    TimelineView *timeline = nullptr;
+    ResidualPlot *plot = nullptr;
+    TestStrip *strip = nullptr;
+
+    Views(const QString &path, TimeAxis *axis)
+    {
+        QString error;
+        doc = ProjectDocument::open(path, &error);
+        if (!doc)
+            qFatal("%s", qPrintable(error));
+        const std::int64_t id = doc->labels().utterances().front().id;
+        doc->labels().setCurrentUtterance(id);
+        u = doc->labels().utterance(id);
+        playback.load(*u);
+        window.resize(1000, 520);
+        auto *layout = new QVBoxLayout(&window);
+        layout->setContentsMargins(0, 0, 0, 0);
+        layout->setSpacing(0);
+        timeline = new TimelineView(doc.get(), &playback);
+        plot = new ResidualPlot;
+        layout->addWidget(timeline);
+        layout->addWidget(plot);
+        if (axis) {
+            strip = new TestStrip(axis);
+            layout->addWidget(strip);
+            timeline->setTimeAxis(axis);
+            plot->setTimeAxis(axis);
+        }
+        timeline->showUtterance(id);
+        plot->showFrames(u->fps, u->frameCount);
+        plot->setResiduals(std::vector<double>(std::size_t(u->frameCount), 1.0), {}, {}, 0);
+        window.show();
+    }
+};
 
 void test_TimeAxis::linkedViewsShareOneSecondsToPixelsMapping()
 {
-    QString error;
-    auto doc = ProjectDocument::open(mPath, &error);
-    QVERIFY2(doc, qPrintable(error));
-    const UtteranceSummary first = doc->labels().utterances().front();
-    doc->labels().setCurrentUtterance(first.id);
-    const Utterance *u = doc->labels().utterance(first.id);
-    Playback playback;
-    playback.load(*u);
-
-    QWidget window;
-    window.resize(1000, 520);
-    auto *layout = new QVBoxLayout(&window);
-    layout->setContentsMargins(0, 0, 0, 0);
-    layout->setSpacing(0);
     TimeAxis axis;
-    auto *timeline = new TimelineView(doc.get(), &playback);
-    auto *plot = new ResidualPlot;
-    auto *strip = new TestStrip(&axis);
-    layout->addWidget(timeline);
-    layout->addWidget(plot);
-    layout->addWidget(strip);
-    timeline->setTimeAxis(&axis);
-    plot->setTimeAxis(&axis);
-    timeline->showUtterance(first.id);
-    plot->showFrames(u->fps, u->frameCount);
-    plot->setResiduals(std::vector<double>(std::size_t(u->frameCount), 1.0), {}, {}, 0);
-    window.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    Views v(mPath, &axis);
+    QVERIFY(QTest::qWaitForWindowExposed(&v.window));
+    TimelineView *timeline = v.timeline;
+    ResidualPlot *plot = v.plot;
+    TestStrip *strip = v.strip;
+    const Utterance *u = v.u;
+    QWidget &window = v.window;
     QCOMPARE(timeline->width(), plot->width());
     const double duration = axis.duration();
     QVERIFY(duration > 1.0);
@@ -205,25 +216,10 @@ void test_TimeAxis::linkedViewsShareOneSecondsToPixelsMapping()
 
 void test_TimeAxis::anUnlinkedViewKeepsItsOwnView()
 {
-    QString error;
-    auto doc = ProjectDocument::open(mPath, &error);
-    QVERIFY2(doc, qPrintable(error));
-    const UtteranceSummary first = doc->labels().utterances().front();
-    const Utterance *u = doc->labels().utterance(first.id);
-    Playback playback;
-    playback.load(*u);
-    QWidget window;
-    window.resize(1000, 420);
-    auto *layout = new QVBoxLayout(&window);
-    auto *timeline = new TimelineView(doc.get(), &playback);
-    auto *plot = new ResidualPlot;
-    layout->addWidget(timeline);
-    layout->addWidget(plot);
-    timeline->showUtterance(first.id);
-    plot->showFrames(u->fps, u->frameCount);
-    plot->setResiduals(std::vector<double>(std::size_t(u->frameCount), 1.0), {}, {}, 0);
-    window.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    Views v(mPath, nullptr);
+    QVERIFY(QTest::qWaitForWindowExposed(&v.window));
+    TimelineView *timeline = v.timeline;
+    ResidualPlot *plot = v.plot;
     QVERIFY(timeline->timeAxis() != plot->timeAxis());
     const double plotLength = plot->timeAxis()->viewLength();
     turnWheel(timeline, QPoint(500, timeline->tierRect(0).center().y()), 4, Qt::ControlModifier);
