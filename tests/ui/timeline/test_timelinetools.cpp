@@ -6,10 +6,12 @@
 #include "document/labelsfacet.h"
 #include "document/projectdocument.h"
 #include "dv/store/corpusstore.h"
+#include "dv/store/database.h"
 #include "dv/store/project.h"
 #include "timeline/timelinetools.h"
 #include "uitestsupport.h"
 
+#include <QSignalSpy>
 #include <QTest>
 #include <QUndoCommand>
 #include <QUndoStack>
@@ -30,6 +32,7 @@ private slots:
     void dragLandsOnFramesStrictlyBetweenNeighbours();
     void dragWithoutSnappingStaysInsideAndAnUnmovedDragLeavesNoStep();
     void renameStoresTheLabel();
+    void anUndoThatCannotBeStoredSaysSoAndDropsTheStep();
 
 private:
     Tier storedTier(int index);
@@ -221,6 +224,35 @@ void test_TimelineTools::renameStoresTheLabel()
     // The same label again makes no step.
     QCOMPARE(mTool->renameInterval(kWords, 1, QStringLiteral("größer")), QString());
     QCOMPARE(mDoc->undoStack()->count(), 1);
+}
+
+void test_TimelineTools::anUndoThatCannotBeStoredSaysSoAndDropsTheStep()
+{
+    mTool->setSnapToFrames(false);
+    select(kWords, 1.013);
+    QCOMPARE(mTool->addBoundaryAtCursor(), QString());
+    const Tier after = storedTier(kWords);
+    QCOMPARE(mDoc->undoStack()->count(), 1);
+    // From now on this connection's writes to the tiers fail, as on a full disk (TEMP
+    // triggers live in this connection only; the file is not changed).
+    for (const char *op : {"INSERT", "UPDATE", "DELETE"}) {
+        for (const char *table : {"intervals", "points", "tiers"}) {
+            mDoc->project().database().exec(std::string("CREATE TEMP TRIGGER refuse_") + op + "_" + table + " BEFORE "
+                                            + op + " ON main." + table
+                                            + " BEGIN SELECT RAISE(ABORT, 'database or disk is full'); END;");
+        }
+    }
+    QSignalSpy errors(mDoc.get(), &ProjectDocument::errorOccurred);
+    mDoc->undoStack()->undo();
+    QCOMPARE(errors.count(), 1);
+    QVERIFY2(errors.front().front().toString().contains(QStringLiteral("disk is full")),
+             qPrintable(errors.front().front().toString()));
+    // What is stored, and what the document shows, is the edit; the history no longer
+    // offers a step it cannot take.
+    QVERIFY(storedTier(kWords) == after);
+    QVERIFY(mDoc->labels().utterance(mId)->tiers.tiers[kWords] == after);
+    QCOMPARE(mDoc->undoStack()->count(), 0);
+    QVERIFY(!mDoc->undoStack()->canUndo());
 }
 
 QTEST_MAIN(test_TimelineTools)
