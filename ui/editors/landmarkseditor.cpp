@@ -59,12 +59,14 @@ LandmarksEditor::LandmarksEditor(QObject *parent)
     , mPlot(new ResidualPlot)
     , mSlider(new QSlider(Qt::Horizontal))
     , mToolBar(new QToolBar(tr("Landmarks")))
+    , mTrackBar(new QToolBar(tr("Tracking")))
     , mUtteranceBox(new QComboBox)
     , mFrameBox(new QSpinBox)
     , mDock(new QDockWidget(tr("Frames")))
     , mFrames(new QListWidget)
 {
     mToolBar->setObjectName(QStringLiteral("landmarksToolBar"));
+    mTrackBar->setObjectName(QStringLiteral("landmarksTrackingToolBar"));
     mDock->setObjectName(QStringLiteral("landmarkFramesDock"));
     mUtteranceBox->setMinimumContentsLength(16);
     mUtteranceBox->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
@@ -77,8 +79,9 @@ LandmarksEditor::LandmarksEditor(QObject *parent)
     });
     connect(mFrameBox, &QSpinBox::valueChanged, this, [this](int v) { goToFrame(v); });
 
-    auto add = [this](const QString &text, const QKeySequence &key, const QString &tip, auto slot) {
-        QAction *a = mToolBar->addAction(text);
+    QToolBar *bar = mToolBar;
+    auto add = [this, &bar](const QString &text, const QKeySequence &key, const QString &tip, auto slot) {
+        QAction *a = bar->addAction(text);
         if (!key.isEmpty()) {
             a->setShortcut(key);
             a->setShortcutContext(Qt::WidgetWithChildrenShortcut);
@@ -109,14 +112,16 @@ LandmarksEditor::LandmarksEditor(QObject *parent)
         [this] { fitHere(); });
     add(tr("Remove Annotation"), QKeySequence(Qt::CTRL | Qt::Key_Delete), tr("Remove this frame's annotation"),
         [this] { removeAnnotation(); });
-    mToolBar->addSeparator();
+    // Suggesting and tracking on a second row: one row does not hold them at 1280 px.
+    bar = mTrackBar;
     add(tr("Suggest Frames"), QKeySequence(), tr("Suggest frames to annotate, spread over utterances and mouth shapes"),
         [this] { suggestFrames(); });
     add(tr("Track Utterance"), QKeySequence(Qt::CTRL | Qt::Key_T), tr("Track this utterance with the appearance model"),
         [this] { trackCurrent(); });
     add(tr("Track All"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_T), tr("Track every utterance, on all cores"),
         [this] { trackAll(); });
-    mShowMesh = mToolBar->addAction(tr("Mesh"));
+    mTrackBar->addSeparator();
+    mShowMesh = mTrackBar->addAction(tr("Mesh"));
     mShowMesh->setCheckable(true);
     mShowMesh->setChecked(true);
     mShowMesh->setToolTip(tr("Show the model's triangles"));
@@ -163,7 +168,7 @@ LandmarksEditor::LandmarksEditor(QObject *parent)
         goToFrame(frame);
     });
     connect(mFrames, &QListWidget::itemClicked, mFrames, &QListWidget::itemActivated);
-    keepWidgets({mToolBar, mSplitter, mDock});
+    keepWidgets({mToolBar, mTrackBar, mSplitter, mDock});
     setDocument(nullptr);
 }
 
@@ -181,7 +186,7 @@ QWidget *LandmarksEditor::widget() const
 
 QList<QToolBar *> LandmarksEditor::toolBars() const
 {
-    return {mToolBar};
+    return {mToolBar, mTrackBar};
 }
 
 QList<QDockWidget *> LandmarksEditor::dockWidgets() const

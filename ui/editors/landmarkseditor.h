@@ -76,6 +76,7 @@ private:
     ResidualPlot *mPlot;
     QSlider *mSlider;
     QToolBar *mToolBar;
+    QToolBar *mTrackBar;
     QComboBox *mUtteranceBox;
     QSpinBox *mFrameBox;
     QDockWidget *mDock;

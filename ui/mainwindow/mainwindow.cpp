@@ -54,9 +54,13 @@ MainWindow::MainWindow(PluginManager *plugins, QWidget *parent)
         mEditors.push_back(make(context));
     for (Editor *e : mEditors) {
         mStack->addWidget(e->widget());
-        for (QToolBar *tb : e->toolBars()) {
-            addToolBar(tb);
-            tb->hide();
+        // An editor's second and later toolbars start rows of their own.
+        const QList<QToolBar *> bars = e->toolBars();
+        for (qsizetype k = 0; k < bars.size(); ++k) {
+            if (k > 0)
+                addToolBarBreak();
+            addToolBar(bars[k]);
+            bars[k]->hide();
         }
         for (QDockWidget *d : e->dockWidgets()) {
             addDockWidget(Qt::RightDockWidgetArea, d);

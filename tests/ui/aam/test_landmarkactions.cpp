@@ -145,12 +145,11 @@ std::optional<LandmarkAnnotation> test_LandmarkActions::stored(std::int64_t utte
 
 QAction *test_LandmarkActions::action(const QString &text)
 {
-    auto *bar = mWindow->findChild<QToolBar *>(QStringLiteral("landmarksToolBar"));
-    if (!bar)
-        return nullptr;
-    for (QAction *a : bar->actions())
-        if (a->text() == text)
-            return a;
+    for (QToolBar *bar : mWindow->editor<LandmarksEditor>()->toolBars()) {
+        for (QAction *a : bar->actions())
+            if (a->text() == text)
+                return a;
+    }
     return nullptr;
 }
 
@@ -393,8 +392,9 @@ void test_LandmarkActions::suggestFramesListsUnannotatedFramesAcrossUtterances()
     // Suggest Frames has no key: click its toolbar button.
     QAction *suggest = action(QStringLiteral("Suggest Frames"));
     QVERIFY(suggest);
-    auto *bar = mWindow->findChild<QToolBar *>(QStringLiteral("landmarksToolBar"));
-    auto *button = qobject_cast<QToolButton *>(bar->widgetForAction(suggest));
+    QToolButton *button = nullptr;
+    for (QObject *o : suggest->associatedObjects())
+        button = button ? button : qobject_cast<QToolButton *>(o);
     QVERIFY(button && button->isVisible());
     QTest::mouseClick(button, Qt::LeftButton);
     // "20 frame(s) suggested" untranslated, as QTEST_MAIN installs no translator.
