@@ -18,11 +18,15 @@ set(DV_FUZZ_TEST_ENV
 
 add_custom_target(fuzzers)
 
-# dv_add_fuzzer(<name> SOURCES ... [LINKS ...])
-# <name> is the harness (fuzz_<name> the program); its corpus is corpus/<name>/, its
-# crashing inputs regressions/<name>/.
+# dv_add_fuzzer(<name> SOURCES ... [LINKS ...] [CORPUS <other>])
+# <name> is the harness (fuzz_<name> the program); its corpus is corpus/<name>/ (or
+# corpus/<other>/, shared with another harness of the same input format), its crashing
+# inputs regressions/<name>/. run-libfuzzer.sh knows the shared corpora too.
 function(dv_add_fuzzer name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LINKS" ${ARGN})
+  cmake_parse_arguments(ARG "" "CORPUS" "SOURCES;LINKS" ${ARGN})
+  if(NOT ARG_CORPUS)
+    set(ARG_CORPUS ${name})
+  endif()
   set(target fuzz_${name})
   add_executable(${target} ${ARG_SOURCES})
   target_link_libraries(${target} PRIVATE dv::engine dv::warnings dv::sanitizers ${ARG_LINKS})
@@ -36,7 +40,7 @@ function(dv_add_fuzzer name)
     set(replay_args)
   endif()
   add_dependencies(fuzzers ${target})
-  set(dirs "${DV_FUZZ_DIR}/corpus/${name}")
+  set(dirs "${DV_FUZZ_DIR}/corpus/${ARG_CORPUS}")
   if(EXISTS "${DV_FUZZ_DIR}/regressions/${name}")
     list(APPEND dirs "${DV_FUZZ_DIR}/regressions/${name}")
   endif()
@@ -53,6 +57,10 @@ dv_add_fuzzer(festival SOURCES fuzz_festival.cpp)
 dv_add_fuzzer(gridalign SOURCES fuzz_gridalign.cpp)
 dv_add_fuzzer(pts SOURCES fuzz_pts.cpp)
 dv_add_fuzzer(aammodel SOURCES fuzz_aammodel.cpp)
+# The same models with their payload length and checksum repaired after mutation, so the
+# fields behind the checksum are fuzzed too (the harness computes the CRC with zlib).
+find_package(ZLIB REQUIRED)
+dv_add_fuzzer(aammodel_payload SOURCES fuzz_aammodel_payload.cpp LINKS ZLIB::ZLIB CORPUS aammodel)
 dv_add_fuzzer(project SOURCES fuzz_project.cpp)
 
 # ELAN's reader is Qt code (plugins/elan/eaf.cpp), compiled into the harness itself. The

@@ -14,8 +14,14 @@ shift
 bin="build/fuzz/bin/fuzz_$name"
 [ -x "$bin" ] || { echo "no $bin: cmake --preset fuzz && cmake --build --preset fuzz" >&2; exit 2; }
 
+# Harnesses that share another's seed corpus (CORPUS in CMakeLists.txt).
 case "$name" in
-  aammodel) maxlen=160000 ;; # the seed models are 121 and 148 kB
+  aammodel_payload) corpus=aammodel ;;
+  *) corpus="$name" ;;
+esac
+
+case "$name" in
+  aammodel|aammodel_payload) maxlen=160000 ;; # the seed models are 121 and 148 kB
   project) maxlen=200000 ;;  # the seed project is 172 kB (SQLite pages of 4 kB)
   textgrid|elan) maxlen=16384 ;;
   *) maxlen=8192 ;;
@@ -24,7 +30,7 @@ esac
 work="build/fuzz/work/$name"
 artifacts="build/fuzz/artifacts/$name"
 mkdir -p "$work" "$artifacts"
-cp -n "tests/fuzz/corpus/$name"/* "$work"/ 2>/dev/null || true
+cp -n "tests/fuzz/corpus/$corpus"/* "$work"/ 2>/dev/null || true
 if [ -d "tests/fuzz/regressions/$name" ]; then
   cp -n "tests/fuzz/regressions/$name"/* "$work"/ 2>/dev/null || true
 fi
