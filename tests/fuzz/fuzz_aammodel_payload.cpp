@@ -53,8 +53,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
     dvfuzz::refusalIsFine([&] {
         const dv::aam::AamModel model = dv::aam::AamModel::deserialize(bytes);
         (void)model.summary();
-        // The archive is canonical: a model that loads stores again to the same bytes.
-        dvfuzz::require(model.serialize() == bytes, "a model that loads serialises to the bytes it came from");
+        // The reader takes a matrix in double or single precision whatever the writer uses
+        // for it (archive.h), so a mutated type byte can make bytes that load but are not
+        // what the writer makes; what it writes must load and store again unchanged.
+        const std::string stored = model.serialize();
+        if (stored != bytes)
+            dvfuzz::require(dv::aam::AamModel::deserialize(stored).serialize() == stored,
+                            "a model that loads stores again to bytes that load and store unchanged");
     });
     return 0;
 }

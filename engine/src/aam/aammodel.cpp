@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <limits>
 
 namespace dv::aam {
 
@@ -674,6 +675,16 @@ Eigen::MatrixXd getMatrix(ArchiveReader &r, std::string_view name, std::int64_t 
     return Eigen::Map<const Eigen::MatrixXd>(m.values.data(), Eigen::Index(m.rows), Eigen::Index(m.cols));
 }
 
+// A matrix the model keeps in single precision. The archive takes either precision for any
+// matrix, so a double beyond float's range must be refused here, not become infinite.
+Eigen::MatrixXf getFloatMatrix(ArchiveReader &r, std::string_view name, std::int64_t rows, std::int64_t cols)
+{
+    const Eigen::MatrixXd m = getMatrix(r, name, rows, cols);
+    if (m.size() > 0 && m.cwiseAbs().maxCoeff() > double(std::numeric_limits<float>::max()))
+        r.fail("\"" + std::string(name) + "\" holds a value beyond single precision");
+    return m.cast<float>();
+}
+
 } // namespace
 
 std::string AamModel::serialize() const
@@ -747,6 +758,10 @@ AamModel AamModel::deserialize(std::string_view bytes)
     d->options.levels = int(r.integer("pyramid levels asked", 1, 8));
     d->frames = int(r.integer("training frames", 3, 1 << 24));
     d->points = int(r.integer("points", 3, 10000));
+    // build() refuses invalid options, so a model never holds any; the reference width
+    // bounds the frames below.
+    if (std::string why; !d->options.isValid(&why))
+        r.fail("its build options are invalid (" + why + ")");
     const auto triangles = r.integers("triangles");
     const auto segments = r.integers("segments", std::int64_t(triangles.size() / 3));
     if (triangles.empty() || triangles.size() % 3 != 0)
@@ -770,6 +785,9 @@ AamModel AamModel::deserialize(std::string_view bytes)
         d->mean.push_back({mean[i], mean[i + 1]});
     d->shapeModes = getMatrix(r, "shape modes", 2 * std::int64_t(d->points), -1);
     const std::int64_t m = d->shapeModes.cols();
+    // Orthonormal columns of 2N rows (derive() works with 2N x (4 + m) and pixels x (4 + m)).
+    if (m > 2 * std::int64_t(d->points))
+        r.fail("it has " + std::to_string(m) + " shape modes for " + std::to_string(2 * d->points) + " coordinates");
     d->shapeVar = r.reals("shape variances", m);
     d->shapeTotal = r.real("shape total variance");
     d->innerVar = r.reals("inner variances");
@@ -786,6 +804,8 @@ AamModel AamModel::deserialize(std::string_view bytes)
     d->combinedTotal = r.real("combined total variance");
     d->residualThreshold = r.real("residual threshold");
     const std::int64_t levels = r.integer("levels", 1, 8);
+    if (levels != d->options.levels)
+        r.fail("it has " + std::to_string(levels) + " pyramid levels, built with " + std::to_string(d->options.levels));
     for (std::int64_t l = 0; l < levels; ++l) {
         Data::Level L;
         L.scale = r.real("level scale");
@@ -804,16 +824,42 @@ AamModel AamModel::deserialize(std::string_view bytes)
         // The mean shape must lie inside the level's reference frame, or the warp's pixel
         // tables would index outside it.
         const Shape2d reference = d->toReference(d->mean, L);
-        for (const Point2d &p : reference)
+        double maxX = -1, maxY = -1;
+        for (const Point2d &p : reference) {
             if (!(p.x >= -1 && p.y >= -1 && p.x <= w && p.y <= h))
                 r.fail("level " + std::to_string(l) + "'s mean shape lies outside its " + std::to_string(w) + "x"
                        + std::to_string(h) + " reference frame");
-        L.warp = PiecewiseAffineWarp(reference, d->mesh.triangles, w, h);
-        for (const auto &px : L.warp.pixels())
+            maxX = std::max(maxX, p.x);
+            maxY = std::max(maxY, p.y);
+        }
+        // build() makes each frame the mean shape's extent, at most the reference width,
+        // plus a margin of 2 pixels on each side; a larger frame is damage (and its pixel
+        // table would be allocated for nothing).
+        if (w > d->options.referenceWidth + 5 || w > maxX + 4 || h > maxY + 4)
+            r.fail("level " + std::to_string(l) + "'s " + std::to_string(w) + "x" + std::to_string(h)
+                   + " reference frame is larger than its mean shape (reference width "
+                   + std::to_string(d->options.referenceWidth) + ")");
+        // Each pixel has at least a float of mean texture in the bytes that follow, so a mesh
+        // that covers more pixels than those can hold is refused before the warp stores them.
+        try {
+            L.warp = PiecewiseAffineWarp(reference, d->mesh.triangles, w, h, r.bytesLeft() / sizeof(float));
+        } catch (const Error &e) {
+            r.fail("level " + std::to_string(l) + ": " + e.what() + ", more than its textures hold");
+        }
+        std::int64_t innerPixels = 0;
+        for (const auto &px : L.warp.pixels()) {
             L.segment.push_back(std::uint8_t(d->mesh.segments[std::size_t(px.triangle)]));
+            innerPixels += L.segment.back() == 0;
+        }
         const std::int64_t pixels = L.warp.pixelCount();
-        L.a0 = getMatrix(r, "level mean texture", pixels, 1).col(0).cast<float>();
-        L.a = getMatrix(r, "level appearance modes", pixels, L.n1 + L.n2).cast<float>();
+        // build() refuses a mesh whose inner mouth or face covers no pixel, and each segment's
+        // modes are orthonormal over its pixels, so there are no more of them than pixels.
+        if (innerPixels == 0 || innerPixels == pixels || L.n1 > innerPixels || L.n2 > pixels - innerPixels)
+            r.fail("level " + std::to_string(l) + " has " + std::to_string(L.n1) + " + " + std::to_string(L.n2)
+                   + " appearance modes over " + std::to_string(innerPixels) + " + "
+                   + std::to_string(pixels - innerPixels) + " pixels");
+        L.a0 = getFloatMatrix(r, "level mean texture", pixels, 1).col(0);
+        L.a = getFloatMatrix(r, "level appearance modes", pixels, L.n1 + L.n2);
         d->levels.push_back(std::move(L));
     }
     r.finish();

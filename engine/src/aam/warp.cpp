@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 namespace dv::aam {
 
@@ -24,7 +25,7 @@ float GreyImage::sample(double x, double y) const
 }
 
 PiecewiseAffineWarp::PiecewiseAffineWarp(const Shape2d &reference, const std::vector<Triangle> &triangles, int width,
-                                         int height)
+                                         int height, std::size_t maxPixels)
     : mReference(reference)
     , mTriangles(triangles)
     , mWidth(width)
@@ -56,6 +57,8 @@ PiecewiseAffineWarp::PiecewiseAffineWarp(const Shape2d &reference, const std::ve
                 int &slot = mIndex[std::size_t(y) * std::size_t(width) + std::size_t(x)];
                 if (slot >= 0)
                     continue; // on a shared edge: the first triangle keeps it
+                if (mPixels.size() == maxPixels)
+                    throw Error("the mesh covers more than " + std::to_string(maxPixels) + " pixels");
                 slot = int(mPixels.size());
                 mPixels.push_back({x, y, t, float(alpha), float(beta), float(gamma)});
             }

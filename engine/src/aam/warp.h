@@ -13,6 +13,7 @@
 #include "dv/core/geometry.h"
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -22,8 +23,11 @@ class PiecewiseAffineWarp
 {
 public:
     PiecewiseAffineWarp() = default;
-    // `reference` in reference-frame pixels; the frame is width x height.
-    PiecewiseAffineWarp(const Shape2d &reference, const std::vector<Triangle> &triangles, int width, int height);
+    // `reference` in reference-frame pixels; the frame is width x height. Throws dv::Error
+    // when the mesh covers more than `maxPixels` pixels (a stored model's budget: what
+    // the textures that follow can hold), before storing more than that.
+    PiecewiseAffineWarp(const Shape2d &reference, const std::vector<Triangle> &triangles, int width, int height,
+                        std::size_t maxPixels = SIZE_MAX);
 
     int width() const { return mWidth; }
     int height() const { return mHeight; }

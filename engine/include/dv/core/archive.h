@@ -15,6 +15,7 @@
 // allocated. Every failure is a dv::Error that says what is wrong, in terms of `what`
 // (for people: "the appearance model"), never an assertion or undefined behaviour.
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -73,6 +74,10 @@ public:
     };
     // `rows` or `cols` < 0: any. Values must be finite.
     Matrix matrix(std::string_view name, std::int64_t rows = -1, std::int64_t cols = -1);
+
+    // The payload bytes not read yet: what the fields still to come can hold at most, for
+    // bounding what a caller builds from the fields read so far.
+    std::size_t bytesLeft() const { return mPayload.size() - mPos; }
 
     // Throws unless every field has been read (a longer payload than the reader expects
     // is damage too).
