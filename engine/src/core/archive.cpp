@@ -4,6 +4,7 @@
 
 #include <zlib.h>
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstring>
@@ -62,6 +63,15 @@ std::uint32_t crc(std::string_view bytes)
         pos += n;
     }
     return std::uint32_t(c);
+}
+
+// A stored field name for an error message: damaged bytes are not printed as they are.
+std::string quotedName(std::string_view stored)
+{
+    const bool printable = std::all_of(stored.begin(), stored.end(), [](char c) { return c >= 0x20 && c < 0x7f; });
+    if (!printable || stored.size() > 64)
+        return "a damaged field name (" + std::to_string(stored.size()) + " bytes)";
+    return "\"" + std::string(stored) + "\"";
 }
 
 } // namespace
@@ -184,6 +194,8 @@ void ArchiveReader::read(void *out, std::size_t n)
 {
     if (mPayload.size() - mPos < n)
         fail("a field runs past the end");
+    if (n == 0)
+        return; // `out` may be an empty vector's data(), null: memcpy must not see it
     std::memcpy(out, mPayload.data() + mPos, n);
     mPos += n;
 }
@@ -201,7 +213,7 @@ std::uint8_t ArchiveReader::expectField(std::string_view name, std::uint8_t type
     const std::string_view stored = mPayload.substr(mPos, n);
     mPos += n;
     if (stored != name)
-        fail("expected the field \"" + std::string(name) + "\", found \"" + std::string(stored) + "\"");
+        fail("expected the field \"" + std::string(name) + "\", found " + quotedName(stored));
     const bool matrices = (type == MatrixF64 || type == MatrixF32) && (t == MatrixF64 || t == MatrixF32);
     if (t != type && !matrices)
         fail("the field \"" + std::string(name) + "\" is " + typeName(t) + ", expected " + typeName(type));

@@ -132,3 +132,53 @@ TEST(Archive, AbsurdSizesAllocateNothing)
             << e.what();
     }
 }
+
+TEST(Archive, EmptyFieldsRoundTrip)
+{
+    // Empty lists and matrices with no values: an empty vector's data() is null, which
+    // the reader must not hand to memcpy (UBSan's nonnull-attribute report, found by the
+    // aammodel_payload fuzz harness; only the sanitizer builds, engine-asan and fuzz,
+    // see it fail).
+    ArchiveWriter w("test", 3);
+    w.reals("none", {});
+    w.integers("no integers", {});
+    w.string("empty", "");
+    w.matrix("no rows", 0, 5, static_cast<const double *>(nullptr));
+    w.matrix("no columns", 7, 0, static_cast<const float *>(nullptr));
+    const std::string bytes = w.finish();
+    ArchiveReader r(bytes, "test", 3, "the test model");
+    EXPECT_TRUE(r.reals("none", 0).empty());
+    EXPECT_TRUE(r.integers("no integers", 0).empty());
+    EXPECT_EQ(r.string("empty"), "");
+    const ArchiveReader::Matrix a = r.matrix("no rows", 0, 5);
+    EXPECT_EQ(a.cols, 5);
+    EXPECT_TRUE(a.values.empty());
+    const ArchiveReader::Matrix b = r.matrix("no columns", 7, 0);
+    EXPECT_EQ(b.rows, 7);
+    EXPECT_TRUE(b.values.empty());
+    EXPECT_NO_THROW(r.finish());
+}
+
+TEST(Archive, DamagedFieldNamesAreNotPrinted)
+{
+    ArchiveWriter w("test", 3);
+    w.integer(std::string_view("c\x01\xff", 3), 1);
+    w.integer("second", 2);
+    const std::string bytes = w.finish();
+    ArchiveReader r(bytes, "test", 3, "the test model");
+    try {
+        r.integer("count");
+        FAIL() << "a wrong field name was accepted";
+    } catch (const dv::Error &e) {
+        EXPECT_STREQ(e.what(), "the test model is damaged: expected the field \"count\", found a damaged field name "
+                               "(3 bytes)");
+    }
+    ArchiveReader r2(bytes, "test", 3, "the test model");
+    r2.integer(std::string_view("c\x01\xff", 3));
+    try {
+        r2.integer("count");
+        FAIL() << "a wrong field name was accepted";
+    } catch (const dv::Error &e) {
+        EXPECT_STREQ(e.what(), "the test model is damaged: expected the field \"count\", found \"second\"");
+    }
+}
