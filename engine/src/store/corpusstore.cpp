@@ -272,8 +272,10 @@ bool finiteTime(double t)
     return std::isfinite(t) && t >= 0;
 }
 
-// The tier invariants every reader and editor relies on (tier.h): finite times inside
-// [xmin, xmax], intervals in order and not overlapping, points in order.
+// What every reader and editor relies on: finite times inside [xmin, xmax], intervals in
+// order and not overlapping, points in order. Looser than Tier::isValid() on purpose: it
+// does not ask for contiguity, which imported tiers meet only within a tolerance, and
+// refusing those would lock people out of their own projects.
 void checkTier(const std::string &file, const std::string &utterance, const Tier &t)
 {
     const std::string name = "tier \"" + t.name + "\" ";

@@ -84,8 +84,9 @@ TEST(ModelArchive, TruncatedModelsAreRefused)
     for (std::size_t n = 0; n < bytes.size(); n += n < 64 ? 1 : bytes.size() / 97 + 1) {
         const std::string e = errorOf(std::string_view(bytes).substr(0, n));
         ASSERT_FALSE(e.empty()) << "a model truncated to " << n << " of " << bytes.size() << " bytes was accepted";
-        if (n >= 4)
+        if (n >= 4) {
             EXPECT_NE(e.find("the stored appearance model is damaged: it is truncated"), std::string::npos) << e;
+        }
     }
 }
 
@@ -99,8 +100,9 @@ TEST(ModelArchive, BitFlippedModelsAreRefused)
         damaged[at] = char(damaged[at] ^ (1 << (i % 8)));
         const std::string e = errorOf(damaged);
         ASSERT_FALSE(e.empty()) << "a flipped bit at byte " << at << " was accepted";
-        if (at >= 4)
+        if (at >= 4) {
             EXPECT_NE(e.find("the stored appearance model"), std::string::npos) << e;
+        }
     }
 }
 

@@ -68,8 +68,9 @@ TEST(Archive, EveryTruncationIsRefused)
     for (std::size_t n = 0; n < bytes.size(); ++n) {
         const std::string e = errorOf(std::string_view(bytes).substr(0, n));
         EXPECT_FALSE(e.empty()) << "truncated to " << n << " bytes was accepted";
-        if (n > 8)
+        if (n > 8) {
             EXPECT_NE(e.find("truncated"), std::string::npos) << n << ": " << e;
+        }
     }
     EXPECT_NE(errorOf(bytes + "x").find("bytes after its end"), std::string::npos);
 }
