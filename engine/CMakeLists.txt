@@ -87,6 +87,14 @@ dv_add_engine_module(sample
   PRIVATE_LIBS ${OpenCV_LIBS})
 target_include_directories(dv_sample SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 
+# §4.2-4.3: gesture segmentation, HTK-style deltas, the left-to-right HMM background model,
+# MAP adaptation and super-features.
+dv_add_engine_module(gestures
+  SOURCES src/gestures/features.cpp src/gestures/forwardbackward.cpp src/gestures/forwardbackward.h
+          src/gestures/framematrix.cpp src/gestures/hmm.cpp src/gestures/segmentation.cpp src/gestures/ubm.cpp
+  USES core
+  PRIVATE_LIBS Eigen3::Eigen)
+
 # The steps that join modules (annotate, build, track, and later discover and
 # synthesise), so that no module reaches sideways into another.
 dv_add_engine_module(pipeline
@@ -98,7 +106,7 @@ target_include_directories(dv_pipeline SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 # dv::engine: every module, for the ui, the studio and tests that use the whole engine.
 add_library(dv_engine INTERFACE)
 add_library(dv::engine ALIAS dv_engine)
-target_link_libraries(dv_engine INTERFACE dv::core dv::io dv::media dv::store dv::aam dv::sample dv::pipeline)
+target_link_libraries(dv_engine INTERFACE dv::core dv::io dv::media dv::store dv::aam dv::sample dv::gestures dv::pipeline)
 
 # The allowed dependencies, for the include check (tests/check_module_includes.cmake).
 set(_uses "")
