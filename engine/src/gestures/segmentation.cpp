@@ -80,7 +80,6 @@ std::vector<double> speedOf(const FrameMatrix &c, double frameSeconds)
     if (c.frames < 2)
         return s;
     for (int t = 0; t < c.frames; ++t) {
-        // Central differences inside, one-sided at the ends.
         const int lo = std::max(0, t - 1), hi = std::min(c.frames - 1, t + 1);
         const double dt = double(hi - lo) * frameSeconds;
         double sum = 0;
@@ -89,6 +88,13 @@ std::vector<double> speedOf(const FrameMatrix &c, double frameSeconds)
             sum += v * v;
         }
         s[std::size_t(t)] = std::sqrt(sum);
+    }
+    // The ends repeat their neighbour's central difference: a one-sided difference
+    // measures something else (on a curve it is longer than the two-frame chord), and the
+    // change of formula alone would put a speed extremum one frame from each end.
+    if (c.frames >= 3) {
+        s.front() = s[1];
+        s.back() = s[s.size() - 2];
     }
     return s;
 }

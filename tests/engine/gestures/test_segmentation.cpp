@@ -168,26 +168,51 @@ TEST(GestureSegmentation, AFlaggedBurstInventsNoBoundary)
     const Segmentation reference = segment(clean, {}, kNtsc);
     ASSERT_EQ(boundaries(reference).size(), 2u) << reference.briefReport();
 
-    // Frames 9..14 of the long first movement fail: c jumps about wildly there.
-    FrameMatrix c = clean;
-    std::vector<bool> flagged(std::size_t(c.frames), false);
-    std::normal_distribution<double> n(0, 5);
-    for (int t = 9; t <= 14; ++t) {
-        flagged[std::size_t(t)] = true;
+    // Failed fits inside the long first movement, where it speeds up and where it slows
+    // down: c jumps about wildly on those frames.
+    for (const auto &[first, last] : {std::pair{9, 14}, std::pair{16, 18}}) {
+        FrameMatrix c = clean;
+        std::vector<bool> flagged(static_cast<std::size_t>(c.frames), false);
+        std::normal_distribution<double> n(0, 5);
+        for (int t = first; t <= last; ++t) {
+            flagged[std::size_t(t)] = true;
+            for (int d = 0; d < c.dim; ++d)
+                c.at(t, d) = n(rng);
+        }
+        c.at(first + 1, 3) = std::nan(""); // a failed fit may leave anything there
+        const Segmentation s = segment(c, flagged, kNtsc);
+        EXPECT_EQ(boundaries(s), boundaries(reference)) << "burst " << first << ".." << last << ": " << s.briefReport();
+        EXPECT_EQ(s.flaggedFrames, last - first + 1);
+        ASSERT_EQ(s.gestures.size(), 3u);
+        EXPECT_TRUE(s.gestures[0].hasFlagged);
+        EXPECT_FALSE(s.gestures[1].hasFlagged);
+        EXPECT_FALSE(s.gestures[2].hasFlagged);
+        // The flagged frames lie on the straight line between the good frames around them.
+        const int a = first - 1, b = last + 1, t = first + 1;
         for (int d = 0; d < c.dim; ++d)
-            c.at(t, d) = n(rng);
+            EXPECT_NEAR(s.trajectory.at(t, d), clean.at(a, d) + double(t - a) / (b - a) * (clean.at(b, d) - clean.at(a, d)),
+                        1e-12);
     }
-    c.at(11, 3) = std::nan(""); // a failed fit may leave anything there
+}
+
+TEST(GestureSegmentation, InterpolatingAcrossACurveInventsNoBoundary)
+{
+    // At constant speed round a circle there is no extremum and one gesture. Interpolation
+    // across flagged frames cuts the corner: the chord is shorter than the arc, so the
+    // speed dips on the flagged frames. That dip is not a boundary.
+    FrameMatrix c(60, 20);
+    for (int t = 0; t < 60; ++t) {
+        c.at(t, 0) = std::cos(2 * std::numbers::pi * t / 40.0);
+        c.at(t, 1) = std::sin(2 * std::numbers::pi * t / 40.0);
+    }
+    ASSERT_EQ(segment(c, {}, kNtsc).gestures.size(), 1u);
+    std::vector<bool> flagged(60, false);
+    for (int t = 20; t < 28; ++t)
+        flagged[std::size_t(t)] = true;
     const Segmentation s = segment(c, flagged, kNtsc);
-    EXPECT_EQ(boundaries(s), boundaries(reference)) << s.briefReport();
-    EXPECT_EQ(s.flaggedFrames, 6);
-    ASSERT_EQ(s.gestures.size(), 3u);
-    EXPECT_TRUE(s.gestures[0].hasFlagged);
-    EXPECT_FALSE(s.gestures[1].hasFlagged);
-    EXPECT_FALSE(s.gestures[2].hasFlagged);
-    // The flagged frames lie on the straight line between frames 8 and 15.
-    for (int d = 0; d < c.dim; ++d)
-        EXPECT_NEAR(s.trajectory.at(11, d), clean.at(8, d) + 3.0 / 7.0 * (clean.at(15, d) - clean.at(8, d)), 1e-12);
+    EXPECT_EQ(s.gestures.size(), 1u) << s.briefReport();
+    EXPECT_GE(s.suppressed, 1);
+    EXPECT_LT(s.speed[24], s.speed[10]) << "the fixture must make the interpolated speed dip";
 }
 
 TEST(GestureSegmentation, FlaggedFramesAtTheEndsAreHeld)

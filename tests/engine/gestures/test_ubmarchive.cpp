@@ -100,10 +100,13 @@ TEST(GestureUbmArchive, InconsistentArchivesAreRefused)
     // Well-formed archives (checksums right) whose contents disagree.
     EXPECT_EQ(errorOf(handWritten(3, 4, 4, 1.0, 0.5)), "");
     const std::string rows = errorOf(handWritten(3, 4, 5, 1.0, 0.5));
+    EXPECT_NE(rows.find("gesture background model"), std::string::npos) << rows;
     EXPECT_NE(rows.find("means"), std::string::npos) << rows;
     const std::string variance = errorOf(handWritten(3, 4, 4, 0.0, 0.5));
+    EXPECT_NE(variance.find("gesture background model"), std::string::npos) << variance;
     EXPECT_NE(variance.find("variance"), std::string::npos) << variance;
     const std::string loop = errorOf(handWritten(3, 4, 4, 1.0, 1.0));
+    EXPECT_NE(loop.find("gesture background model"), std::string::npos) << loop;
     EXPECT_NE(loop.find("self-loop"), std::string::npos) << loop;
     const std::string states = errorOf(handWritten(0, 4, 4, 1.0, 0.5));
     EXPECT_NE(states.find("gesture background model"), std::string::npos) << states;

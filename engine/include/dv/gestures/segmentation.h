@@ -11,7 +11,7 @@
 //     (the frames of the run and one good frame either side): a gesture that truly ends
 //     inside the run is joined with the next, and the joined gesture is marked.
 //  2. Speed s(t) = |dc/dt| in c-units per second, by central differences
-//     ((c(t+1) − c(t−1)) / 2Δt; one-sided at the ends).
+//     ((c(t+1) − c(t−1)) / 2Δt; the first and last frame take their neighbour's).
 //  3. s is smoothed with a Gaussian of `smoothingSeconds` standard deviation (truncated at
 //     3σ, edges renormalised). Tracking jitters c by a little every frame, which puts a
 //     tiny extremum of s on almost every frame; a Gaussian of about one frame removes those
