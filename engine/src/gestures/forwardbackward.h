@@ -18,9 +18,9 @@ double logAdd(double a, double b);
 // warm.
 struct ForwardBackwardWork
 {
-    std::vector<double> logB;     // T × S log emissions
+    std::vector<double> logB; // T × S log emissions
     std::vector<double> logAlpha; // T × S
-    std::vector<double> logBeta;  // T × S
+    std::vector<double> logBeta; // T × S
 };
 
 // Fills gamma (T × S, row-major: frame t's state posteriors γ_t(j)) and returns log p(O).

@@ -174,8 +174,8 @@ Segmentation segment(const FrameMatrix &c, const std::vector<bool> &flagged, Tim
     if (!rate.isValid())
         throw Error("gesture segmentation: the frame rate " + rate.toString() + " is not positive");
     if (!flagged.empty() && int(flagged.size()) != c.frames)
-        throw Error("gesture segmentation: " + std::to_string(flagged.size()) + " flags for "
-                    + std::to_string(c.frames) + " frames");
+        throw Error("gesture segmentation: " + std::to_string(flagged.size()) + " flags for " + std::to_string(c.frames)
+                    + " frames");
     auto isFlagged = [&](int t) { return !flagged.empty() && t >= 0 && t < c.frames && flagged[std::size_t(t)]; };
 
     Segmentation seg;

@@ -98,9 +98,9 @@ void checkGestures(const std::vector<FrameMatrix> &gestures, int states, int dim
             throw Error(std::string(what) + ": gesture " + std::to_string(g) + " has " + std::to_string(gestures[g].dim)
                         + "-D features, the model " + std::to_string(dim) + "-D");
         if (gestures[g].frames < states)
-            throw Error(std::string(what) + ": gesture " + std::to_string(g) + " has " + std::to_string(gestures[g].frames)
-                        + " frames, fewer than the model's " + std::to_string(states)
-                        + " states (segment with a minimum length of at least that)");
+            throw Error(std::string(what) + ": gesture " + std::to_string(g) + " has "
+                        + std::to_string(gestures[g].frames) + " frames, fewer than the model's "
+                        + std::to_string(states) + " states (segment with a minimum length of at least that)");
     }
 }
 

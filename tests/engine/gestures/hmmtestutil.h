@@ -40,8 +40,7 @@ inline double transition(const Hmm &h, int i, int k)
 
 // Every sequence of states in {0..S-1}^T (S^T of them), with its log joint probability
 // log p(O, q), or -inf when the model cannot take it. Calls visit(q, logp).
-template<typename Visit>
-void forEachPath(const Hmm &h, const FrameMatrix &o, Visit visit)
+template <typename Visit> void forEachPath(const Hmm &h, const FrameMatrix &o, Visit visit)
 {
     const int S = h.states(), T = o.frames;
     std::vector<int> q(std::size_t(T), 0);

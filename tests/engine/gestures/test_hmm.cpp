@@ -123,7 +123,8 @@ TEST(GestureHmm, EmNeverLowersTheLikelihoodAndRecoversTheModel)
     const Hmm ubm = trainUbm(gestures, o, {}, &summary);
     ASSERT_GE(summary.logLikelihoods.size(), 5u);
     for (std::size_t i = 1; i < summary.logLikelihoods.size(); ++i)
-        EXPECT_GE(summary.logLikelihoods[i], summary.logLikelihoods[i - 1] - 1e-9 * std::abs(summary.logLikelihoods[i - 1]))
+        EXPECT_GE(summary.logLikelihoods[i],
+                  summary.logLikelihoods[i - 1] - 1e-9 * std::abs(summary.logLikelihoods[i - 1]))
             << "iteration " << i << " lowered the likelihood";
     EXPECT_GT(summary.logLikelihoods.back(), summary.logLikelihoods.front());
     for (int j = 0; j < 3; ++j) {

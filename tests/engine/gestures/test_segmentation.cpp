@@ -36,8 +36,7 @@ FrameMatrix easedTrajectory(const std::vector<int> &targets, std::mt19937 &rng, 
             const double u = double(t - targets[k]) / double(targets[k + 1] - targets[k]);
             const double w = 0.5 * (1 - std::cos(std::numbers::pi * u));
             for (int d = 0; d < dim; ++d)
-                c.at(t, d) = (1 - w) * poses[k][std::size_t(d)] + w * poses[k + 1][std::size_t(d)]
-                    + noise * n(rng);
+                c.at(t, d) = (1 - w) * poses[k][std::size_t(d)] + w * poses[k + 1][std::size_t(d)] + noise * n(rng);
         }
     }
     return c;
@@ -190,8 +189,8 @@ TEST(GestureSegmentation, AFlaggedBurstInventsNoBoundary)
         // The flagged frames lie on the straight line between the good frames around them.
         const int a = first - 1, b = last + 1, t = first + 1;
         for (int d = 0; d < c.dim; ++d)
-            EXPECT_NEAR(s.trajectory.at(t, d), clean.at(a, d) + double(t - a) / (b - a) * (clean.at(b, d) - clean.at(a, d)),
-                        1e-12);
+            EXPECT_NEAR(s.trajectory.at(t, d),
+                        clean.at(a, d) + double(t - a) / (b - a) * (clean.at(b, d) - clean.at(a, d)), 1e-12);
     }
 }
 

@@ -44,8 +44,7 @@ std::string errorOf(std::string_view bytes)
 }
 
 // An archive written field by field, as a buggy writer might.
-std::string handWritten(std::int64_t states, std::int64_t dim, std::int64_t meanRows, double variance,
-                        double selfLoop)
+std::string handWritten(std::int64_t states, std::int64_t dim, std::int64_t meanRows, double variance, double selfLoop)
 {
     dv::ArchiveWriter w("hmm", 1);
     w.integer("states", states);
@@ -76,7 +75,8 @@ TEST(GestureUbmArchive, RoundTripIsExact)
 TEST(GestureUbmArchive, TruncatedBlobsAreRefused)
 {
     const std::string bytes = trained().serialize();
-    for (const std::size_t keep : {std::size_t(0), std::size_t(3), std::size_t(20), bytes.size() / 2, bytes.size() - 1}) {
+    for (const std::size_t keep :
+         {std::size_t(0), std::size_t(3), std::size_t(20), bytes.size() / 2, bytes.size() - 1}) {
         const std::string message = errorOf(std::string_view(bytes).substr(0, keep));
         EXPECT_NE(message.find("gesture background model"), std::string::npos)
             << "kept " << keep << " of " << bytes.size() << " bytes: \"" << message << "\"";

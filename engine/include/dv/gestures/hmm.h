@@ -59,7 +59,7 @@ private:
     std::vector<double> mVariances;
     std::vector<double> mSelfLoop;
     std::vector<double> mInverseVariances; // derived
-    std::vector<double> mLogNormalisers;   // derived: −½ (D log 2π + Σ log σ²) per state
+    std::vector<double> mLogNormalisers; // derived: −½ (D log 2π + Σ log σ²) per state
 };
 
 } // namespace dv::gestures

@@ -45,7 +45,7 @@
 namespace dv::gestures {
 
 enum class CutAt {
-    Minima,          // default: speed minima only
+    Minima, // default: speed minima only
     MinimaAndMaxima, // every zero-crossing of d/dt |dc/dt|
 };
 
@@ -62,7 +62,7 @@ struct SegmentOptions
 struct Gesture
 {
     int start = 0; // first frame
-    int end = 0;   // one past the last frame
+    int end = 0; // one past the last frame
     bool hasFlagged = false; // some frame in [start, end) was flagged and interpolated
 
     int frames() const noexcept { return end - start; }
@@ -72,11 +72,11 @@ struct Gesture
 struct Segmentation
 {
     std::vector<Gesture> gestures; // tiling [0, frames); empty when frames < minFrames
-    std::vector<double> speed;     // smoothed |dc/dt| per frame, c-units per second
-    FrameMatrix trajectory;        // c with flagged frames interpolated (what speed was computed from)
-    int extrema = 0;               // boundaries found before the minimum length was enforced
-    int merged = 0;                // of those, removed to keep gestures at least minFrames long
-    int suppressed = 0;            // extrema on or next to flagged frames, not cut
+    std::vector<double> speed; // smoothed |dc/dt| per frame, c-units per second
+    FrameMatrix trajectory; // c with flagged frames interpolated (what speed was computed from)
+    int extrema = 0; // boundaries found before the minimum length was enforced
+    int merged = 0; // of those, removed to keep gestures at least minFrames long
+    int suppressed = 0; // extrema on or next to flagged frames, not cut
     int flaggedFrames = 0;
 
     // "42 gestures over 180 frames (mean 4.3 frames); 3 short pieces merged; ..."

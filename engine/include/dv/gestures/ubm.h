@@ -20,9 +20,9 @@ struct UbmOptions
     // a few near-identical frames (a held closure) collapses to a spike of unbounded
     // likelihood.
     double varianceFloor = 0.01;
-    int maxIterations = 20;   // Baum-Welch re-estimations at most (HRest's -i default)
-    double tolerance = 1e-4;  // stop when |ΔL| / |L| falls below this (HRest's -e default)
-    int threads = 0;          // 0: one per core
+    int maxIterations = 20; // Baum-Welch re-estimations at most (HRest's -i default)
+    double tolerance = 1e-4; // stop when |ΔL| / |L| falls below this (HRest's -e default)
+    int threads = 0; // 0: one per core
 
     bool isValid(std::string *error) const;
 };
@@ -32,12 +32,12 @@ struct UbmSummary
     // Total log-likelihood of all training gestures, one entry per model: [0] the
     // uniform-segmentation start, [i] after i re-estimations; the returned model's is last.
     std::vector<double> logLikelihoods;
-    int iterations = 0;       // re-estimations done
-    bool converged = false;   // by tolerance, not by maxIterations
+    int iterations = 0; // re-estimations done
+    bool converged = false; // by tolerance, not by maxIterations
     long long gestures = 0;
     long long frames = 0;
     int flooredVariances = 0; // state-dimension pairs held at the floor in the final model
-    double seconds = 0;       // wall time
+    double seconds = 0; // wall time
 
     // "UBM: 3 states × 60-D from 1200 gestures (4900 frames); 7 iterations, converged;
     //  log-likelihood −1.2e5 → −9.8e4; 2 variances floored; 0.4 s"
@@ -63,7 +63,7 @@ Hmm trainUbm(const std::vector<FrameMatrix> &gestures, const UbmOptions &options
 struct MapOptions
 {
     double tau = 10.0; // ≥ 0; 0 gives the data means, τ → ∞ the UBM's
-    int threads = 0;   // for superFeatures: 0 = one per core
+    int threads = 0; // for superFeatures: 0 = one per core
 
     bool isValid(std::string *error) const;
 };
@@ -72,8 +72,8 @@ struct MapAdaptation
 {
     std::vector<double> occupancy; // N_j = Σ_t γ_t(j), per state
     std::vector<double> dataMeans; // μ̄_j = Σ_t γ_t(j) o_t / N_j, states × dim
-    std::vector<double> means;     // μ̂_j = (N_j μ̄_j + τ μ_j) / (N_j + τ), states × dim
-    double logLikelihood = 0;      // log p(O | UBM)
+    std::vector<double> means; // μ̂_j = (N_j μ̄_j + τ μ_j) / (N_j + τ), states × dim
+    double logLikelihood = 0; // log p(O | UBM)
 };
 
 // Eq 6 for one gesture: forward-backward of `gesture` against `ubm` gives γ_t(j), then the
