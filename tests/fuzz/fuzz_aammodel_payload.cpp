@@ -15,41 +15,13 @@
 // models as fuzz_aammodel's (corpus/aammodel/, see CMakeLists.txt).
 
 #include "dv/aam/aammodel.h"
+#include "archiverepair.h"
 #include "fuzzutil.h"
 
-#include <zlib.h>
-
-#include <cstring>
-#include <string>
-
-namespace {
-
-// The input with a consistent payload length and checksum, where it has a header.
-std::string repaired(const std::uint8_t *data, std::size_t size)
-{
-    std::string b(reinterpret_cast<const char *>(data), size);
-    constexpr std::size_t kindSizeAt = 4 + 2;
-    if (b.size() < kindSizeAt + 2 || b.compare(0, 4, "DVAR") != 0)
-        return b;
-    std::uint16_t kindSize = 0;
-    std::memcpy(&kindSize, b.data() + kindSizeAt, sizeof kindSize);
-    const std::size_t lengthAt = kindSizeAt + 2 + kindSize + 4;
-    const std::size_t payloadAt = lengthAt + 8;
-    if (b.size() < payloadAt + 4)
-        return b;
-    const std::uint64_t payload = b.size() - payloadAt - 4;
-    std::memcpy(b.data() + lengthAt, &payload, sizeof payload);
-    const uLong c = crc32(crc32(0L, Z_NULL, 0), reinterpret_cast<const Bytef *>(b.data()), uInt(b.size() - 4));
-    const auto stored = std::uint32_t(c);
-    std::memcpy(b.data() + b.size() - 4, &stored, sizeof stored);
-    return b;
-}
-
-} // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size)
 {
-    const std::string bytes = repaired(data, size);
+    const std::string bytes = dvfuzz::repairedArchive(data, size);
     dvfuzz::refusalIsFine([&] {
         const dv::aam::AamModel model = dv::aam::AamModel::deserialize(bytes);
         (void)model.summary();

@@ -6,6 +6,7 @@
 // after a format changes and commit what changed.
 
 #include "dv/aam/aammodel.h"
+#include "dv/gestures/hmm.h"
 #include "dv/aam/landmarkstore.h"
 #include "dv/aam/trackstore.h"
 #include "dv/aam/landmarkscheme.h"
@@ -182,6 +183,21 @@ void projectSeed(const dv::aam::AamModel &model, const std::vector<dv::aam::Trai
     fs::remove(tmp, ec);
 }
 
+// Gesture background models: the shape of the real one (3 states, 60-D) and a small one.
+void hmmSeeds()
+{
+    for (const auto &[states, dim] : {std::pair{3, 60}, std::pair{2, 4}}) {
+        std::vector<double> means, variances;
+        for (int k = 0; k < states * dim; ++k) {
+            means.push_back(0.25 * std::sin(0.7 * k));
+            variances.push_back(0.01 + 0.002 * (k % 7));
+        }
+        std::vector<double> loops(std::size_t(states), 0.6);
+        const dv::gestures::Hmm hmm(states, dim, means, variances, loops);
+        put("hmm", "ubm-" + std::to_string(states) + "x" + std::to_string(dim) + ".bin", hmm.serialize());
+    }
+}
+
 } // namespace
 
 int main(int argc, char **argv)
@@ -198,5 +214,6 @@ int main(int argc, char **argv)
     put("aammodel", "small-1level.bin", one.serialize());
     put("aammodel", "small-2levels.bin", smallModel(2).serialize());
     projectSeed(one, frames);
+    hmmSeeds();
     return 0;
 }
