@@ -6,6 +6,7 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
 find_package(ZLIB REQUIRED)
+find_package(METIS 5 REQUIRED) # cmake/FindMETIS.cmake: Debian ships no CMake config for it
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil libswresample)
 
@@ -87,6 +88,16 @@ dv_add_engine_module(sample
   PRIVATE_LIBS ${OpenCV_LIBS})
 target_include_directories(dv_sample SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 
+# Dynamic visemes from gesture super-features (§4.3-4.5): kNN graph, METIS partitioning,
+# k-means++, medoids, Dm/Dn sweep and knee, the viseme model. Takes the super-features as
+# plain arrays, so it does not depend on the gestures module.
+dv_add_engine_module(visemes
+  SOURCES src/visemes/blockdistance.h src/visemes/features.cpp src/visemes/graphpartition.cpp
+          src/visemes/kmeans.cpp src/visemes/knee.cpp src/visemes/knngraph.cpp src/visemes/medoids.cpp
+          src/visemes/sweep.cpp src/visemes/visememodel.cpp
+  USES core
+  PRIVATE_LIBS Eigen3::Eigen METIS::METIS)
+
 # The steps that join modules (annotate, build, track, and later discover and
 # synthesise), so that no module reaches sideways into another.
 dv_add_engine_module(pipeline
@@ -98,7 +109,7 @@ target_include_directories(dv_pipeline SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 # dv::engine: every module, for the ui, the studio and tests that use the whole engine.
 add_library(dv_engine INTERFACE)
 add_library(dv::engine ALIAS dv_engine)
-target_link_libraries(dv_engine INTERFACE dv::core dv::io dv::media dv::store dv::aam dv::sample dv::pipeline)
+target_link_libraries(dv_engine INTERFACE dv::core dv::io dv::media dv::store dv::aam dv::sample dv::pipeline dv::visemes)
 
 # The allowed dependencies, for the include check (tests/check_module_includes.cmake).
 set(_uses "")
