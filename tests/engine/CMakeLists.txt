@@ -25,3 +25,6 @@ target_link_libraries(test_ibug PRIVATE ${OpenCV_LIBS})
 target_include_directories(test_ibug SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 # The iBUG photos are third-party: read from the workspace's shared data, not copied here.
 target_compile_definitions(test_ibug PRIVATE DV_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data/real")
+dv_add_engine_test(test_visemes SOURCES visemes/test_clustering.cpp visemes/test_knee.cpp visemes/test_visememodel.cpp
+                   LABELS visemes)
+target_link_libraries(test_visemes PRIVATE ZLIB::ZLIB) # re-checksums a hand-damaged archive

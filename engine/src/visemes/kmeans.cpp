@@ -23,6 +23,8 @@ bool KMeansOptions::isValid(std::string *error) const
         return fail("the number of clusters must be at least 1");
     if (maxIterations < 1)
         return fail("at least one iteration is needed");
+    if (trials < 0)
+        return fail("the number of seeding trials must not be negative");
     if (!(tolerance >= 0))
         return fail("the tolerance must not be negative");
     if (threads < 0)
@@ -70,33 +72,51 @@ Clustering kmeansPlusPlus(FeatureView features, const KMeansOptions &options, co
     const Eigen::VectorXd norms = x.rowwise().squaredNorm();
     std::mt19937_64 rng(options.seed);
 
-    // k-means++ seeding: the first centre uniformly, each next one with probability
-    // proportional to the squared distance to the nearest centre chosen so far.
+    // Greedy k-means++ seeding: the first centre uniformly; then, at each step, `trials`
+    // candidates drawn with probability proportional to the squared distance to the
+    // nearest centre chosen so far, keeping the one that lowers the potential (the sum of
+    // those squared distances) most. Plain k-means++ (one candidate) often puts two centres
+    // in one of several well-separated blobs in 180-D, where the D^2 weights of a covered
+    // blob are not small enough; 2 + ln k candidates is scikit-learn's choice.
+    const int trials = options.trials > 0 ? options.trials : 2 + static_cast<int>(std::log(static_cast<double>(k)));
     detail::RowMatrix centroids(k, static_cast<Eigen::Index>(d));
-    std::vector<double> nearest(n, std::numeric_limits<double>::infinity());
+    std::vector<double> nearest(n, std::numeric_limits<double>::infinity()), tryNearest(n), bestNearest(n);
+    auto squared = [&](std::size_t i, std::size_t j) {
+        const double t = detail::distance(features.row(i), features.row(j), d);
+        return t * t;
+    };
     std::size_t pick = std::uniform_int_distribution<std::size_t>(0, n - 1)(rng);
-    for (int c = 0; c < k; ++c) {
-        centroids.row(c) = x.row(static_cast<Eigen::Index>(pick));
-        double total = 0;
-        for (std::size_t i = 0; i < n; ++i) {
-            nearest[i] = std::min(nearest[i], std::pow(detail::distance(features.row(i), features.row(pick), d), 2));
-            total += nearest[i];
-        }
-        if (c + 1 == k)
-            break;
-        if (total <= 0) { // fewer distinct rows than clusters: take the next unused row
-            pick = (pick + 1) % n;
-            continue;
-        }
-        double u = std::uniform_real_distribution<double>(0, total)(rng);
-        pick = n - 1;
-        for (std::size_t i = 0; i < n; ++i) {
-            u -= nearest[i];
-            if (u < 0 && nearest[i] > 0) {
-                pick = i;
-                break;
+    double total = 0;
+    for (std::size_t i = 0; i < n; ++i)
+        total += (nearest[i] = squared(i, pick));
+    centroids.row(0) = x.row(static_cast<Eigen::Index>(pick));
+    for (int c = 1; c < k; ++c) {
+        double bestTotal = std::numeric_limits<double>::infinity();
+        for (int t = 0; t < trials; ++t) {
+            std::size_t cand = (pick + 1) % n; // all rows covered exactly: any row will do
+            if (total > 0) {
+                double u = std::uniform_real_distribution<double>(0, total)(rng);
+                cand = n - 1;
+                for (std::size_t i = 0; i < n; ++i) {
+                    u -= nearest[i];
+                    if (u < 0 && nearest[i] > 0) {
+                        cand = i;
+                        break;
+                    }
+                }
+            }
+            double candTotal = 0;
+            for (std::size_t i = 0; i < n; ++i)
+                candTotal += (tryNearest[i] = std::min(nearest[i], squared(i, cand)));
+            if (candTotal < bestTotal) {
+                bestTotal = candTotal;
+                pick = cand;
+                bestNearest.swap(tryNearest);
             }
         }
+        nearest.swap(bestNearest);
+        total = bestTotal;
+        centroids.row(c) = x.row(static_cast<Eigen::Index>(pick));
         reportProgress(progress, 0.1 * (c + 1) / k, "k-means++ seeding");
     }
 
@@ -116,7 +136,7 @@ Clustering kmeansPlusPlus(FeatureView features, const KMeansOptions &options, co
         result.labels = labels;
         result.inertia = inertia;
         result.iterations = it + 1;
-        if (!changed || previous - inertia <= options.tolerance * previous)
+        if (!changed || (std::isfinite(previous) && previous - inertia <= options.tolerance * previous))
             break;
         previous = inertia;
         // Update step, summed in row order so the result does not depend on threads.

@@ -54,6 +54,8 @@ struct KMeansOptions
     int clusters = 150;
     std::uint64_t seed = 1;
     int maxIterations = 100;
+    // Candidates per seeding step of greedy k-means++ (0: 2 + ln k).
+    int trials = 0;
     // Stop when no label changes or the inertia improves by less than this fraction.
     double tolerance = 1e-6;
     int threads = 0; // assignment step (0: one per core)
@@ -61,10 +63,11 @@ struct KMeansOptions
     bool isValid(std::string *error) const;
 };
 
-// k-means++ seeding (Arthur & Vassilvitskii, "k-means++: the advantages of careful
-// seeding", SODA 2007) and Lloyd iterations. Deterministic for a seed: sums are taken in a
+// Greedy k-means++ seeding (Arthur & Vassilvitskii, "k-means++: the advantages of careful
+// seeding", SODA 2007; several D^2-sampled candidates per step, the best kept) and Lloyd
+// iterations. Deterministic for a seed: sums are taken in a
 // fixed order whatever the thread count. An emptied cluster is re-seeded with the row
-// farthest from its centroid. Cost per iteration N k D (GEMM).
+// farthest from its centroid. Cost: seeding k trials N D, each iteration N k D (GEMM).
 Clustering kmeansPlusPlus(FeatureView features, const KMeansOptions &options, const ProgressCallback &progress = {});
 
 } // namespace dv::visemes

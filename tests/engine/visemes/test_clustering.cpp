@@ -1,0 +1,254 @@
+// The kNN similarity graph, METIS graph clustering, k-means++, medoids and Dm / Dn, each
+// against an independent brute-force computation or synthetic data with known labels.
+
+#include "visemetestdata.h"
+
+#include <dv/core/error.h>
+#include <dv/visemes/clustering.h>
+#include <dv/visemes/evaluation.h>
+#include <dv/visemes/knngraph.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <limits>
+#include <numeric>
+#include <set>
+
+using namespace dv::visemes;
+using dvtest::directDistance;
+
+namespace {
+
+TEST(KnnGraph, MatchesBruteForceOnRandomData)
+{
+    const std::size_t n = 301, d = 7;
+    const auto values = dvtest::randomMatrix(n, d, 5);
+    const FeatureView f{values.data(), n, d};
+    KnnOptions o;
+    o.neighbours = 8;
+    o.threads = 2;
+    o.queryBlock = 17; // blocks that do not divide n, so every edge case of the tiling runs
+    o.referenceBlock = 50;
+    const KnnGraph g = buildKnnGraph(f, o);
+    ASSERT_EQ(g.rows, n);
+    for (std::size_t i = 0; i < n; ++i) {
+        std::vector<std::pair<double, std::int32_t>> all;
+        for (std::size_t j = 0; j < n; ++j) {
+            if (j != i)
+                all.push_back({directDistance(f, i, j), static_cast<std::int32_t>(j)});
+        }
+        std::sort(all.begin(), all.end());
+        for (int t = 0; t < o.neighbours; ++t) {
+            ASSERT_EQ(g.neighboursOf(i)[t], all[t].second) << "row " << i << " neighbour " << t;
+            ASSERT_NEAR(g.distancesOf(i)[t], all[t].first, 1e-12);
+        }
+    }
+}
+
+TEST(KnnGraph, SimilarityGraphIsSymmetricAndHoldsEveryNeighbour)
+{
+    const std::size_t n = 200, d = 5;
+    const auto values = dvtest::randomMatrix(n, d, 9);
+    const FeatureView f{values.data(), n, d};
+    KnnOptions o;
+    o.neighbours = 6;
+    const KnnGraph knn = buildKnnGraph(f, o);
+    const SimilarityGraph g = similarityGraph(knn, {});
+    ASSERT_EQ(g.vertices(), n);
+    std::map<std::pair<int, int>, int> w;
+    for (std::size_t i = 0; i < n; ++i) {
+        for (std::int32_t e = g.offsets[i]; e < g.offsets[i + 1]; ++e) {
+            ASSERT_NE(g.adjacency[e], static_cast<std::int32_t>(i)) << "self loop";
+            ASSERT_GE(g.weights[e], 1);
+            ASSERT_LE(g.weights[e], 1000);
+            ASSERT_TRUE(w.emplace(std::pair{static_cast<int>(i), g.adjacency[e]}, g.weights[e]).second) << "duplicate";
+        }
+    }
+    for (const auto &[e, weight] : w) {
+        const auto back = w.find({e.second, e.first});
+        ASSERT_NE(back, w.end()) << e.first << "-" << e.second << " has no reverse";
+        EXPECT_EQ(back->second, weight);
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+        for (int t = 0; t < knn.neighbours; ++t)
+            EXPECT_TRUE(w.count({static_cast<int>(i), knn.neighboursOf(i)[t]})) << i;
+    }
+    EXPECT_EQ(w.size(), 2 * g.edges());
+}
+
+// Thresholds calibrated with the DISABLED_ test below on seeds 1001..1020 (the checked
+// seed, 7, is not among them): METIS found every blob on all 20 (ARI 1.0); greedy k-means++
+// on 19, and on one merged two blobs and split another (ARI 0.834), a local minimum.
+constexpr double kMetisMinAri = 0.95;
+constexpr double kKMeansMinAri = 0.80;
+constexpr int kBlobClusters = 8, kBlobSize = 60;
+constexpr std::size_t kBlobDims = 30;
+
+double metisAri(std::uint64_t seed)
+{
+    const auto b = dvtest::makeBlobs(kBlobClusters, kBlobSize, kBlobDims, 3.0, seed);
+    KnnOptions ko;
+    ko.neighbours = 10;
+    const auto graph = similarityGraph(buildKnnGraph(b.view(), ko), {});
+    GraphClusterOptions go;
+    go.clusters = kBlobClusters;
+    return dvtest::adjustedRandIndex(partitionGraph(graph, go).labels, b.truth);
+}
+
+double kmeansAri(std::uint64_t seed)
+{
+    const auto b = dvtest::makeBlobs(kBlobClusters, kBlobSize, kBlobDims, 3.0, seed);
+    KMeansOptions o;
+    o.clusters = kBlobClusters;
+    o.seed = seed;
+    return dvtest::adjustedRandIndex(kmeansPlusPlus(b.view(), o).labels, b.truth);
+}
+
+TEST(GraphClustering, DISABLED_CalibrateBlobThresholds)
+{
+    double mm = 1, mk = 1;
+    for (std::uint64_t s = 1001; s <= 1020; ++s) {
+        const double m = metisAri(s), k = kmeansAri(s);
+        std::printf("seed %llu: METIS ARI %.4f, k-means++ ARI %.4f\n", static_cast<unsigned long long>(s), m, k);
+        mm = std::min(mm, m);
+        mk = std::min(mk, k);
+    }
+    std::printf("minimum: METIS %.4f, k-means++ %.4f\n", mm, mk);
+}
+
+TEST(GraphClustering, MetisRecoversGaussianBlobs)
+{
+    EXPECT_GE(metisAri(7), kMetisMinAri);
+}
+
+TEST(GraphClustering, SameSeedSamePartition)
+{
+    const auto b = dvtest::makeBlobs(4, 40, 10, 1.0, 3); // overlapping, so the seed matters
+    const auto graph = similarityGraph(buildKnnGraph(b.view(), {}), {});
+    GraphClusterOptions go;
+    go.clusters = 6;
+    EXPECT_EQ(partitionGraph(graph, go).labels, partitionGraph(graph, go).labels);
+    go.recursive = true;
+    const Clustering r = partitionGraph(graph, go);
+    EXPECT_EQ(r.method, "metis-recursive");
+    EXPECT_EQ(*std::max_element(r.labels.begin(), r.labels.end()), 5);
+}
+
+TEST(GraphClustering, RefusesMoreClustersThanGestures)
+{
+    const auto b = dvtest::makeBlobs(2, 10, 3, 1.0, 3);
+    const auto graph = similarityGraph(buildKnnGraph(b.view(), {}), {});
+    GraphClusterOptions go;
+    go.clusters = 21;
+    EXPECT_THROW(partitionGraph(graph, go), dv::Error);
+}
+
+TEST(KMeans, RecoversGaussianBlobs)
+{
+    EXPECT_GE(kmeansAri(7), kKMeansMinAri);
+}
+
+TEST(KMeans, DeterministicForASeedWhateverTheThreads)
+{
+    const auto b = dvtest::makeBlobs(5, 300, 12, 1.0, 4);
+    KMeansOptions o;
+    o.clusters = 9;
+    o.seed = 77;
+    o.threads = 1;
+    const Clustering one = kmeansPlusPlus(b.view(), o);
+    o.threads = 2;
+    const Clustering two = kmeansPlusPlus(b.view(), o);
+    EXPECT_EQ(one.labels, two.labels);
+    EXPECT_EQ(one.inertia, two.inertia);
+}
+
+std::size_t bruteMedoid(const FeatureView &f, const std::vector<std::int32_t> &labels, int c)
+{
+    std::size_t best = 0;
+    double bestSum = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < f.rows; ++i) {
+        if (labels[i] != c)
+            continue;
+        double s = 0;
+        for (std::size_t j = 0; j < f.rows; ++j)
+            s += labels[j] == c ? directDistance(f, i, j) : 0;
+        if (s < bestSum) {
+            bestSum = s;
+            best = i;
+        }
+    }
+    return best;
+}
+
+double sumTo(const FeatureView &f, const std::vector<std::int32_t> &labels, std::size_t m)
+{
+    double s = 0;
+    for (std::size_t j = 0; j < f.rows; ++j)
+        s += labels[j] == labels[m] ? directDistance(f, m, j) : 0;
+    return s;
+}
+
+TEST(Medoids, EqualBruteForce)
+{
+    const auto b = dvtest::makeBlobs(4, 75, 9, 1.5, 21);
+    Clustering c;
+    c.clusters = 5; // one more than the blobs: cluster 4 stays empty
+    c.labels = b.truth;
+    const auto medoids = clusterMedoids(b.view(), c);
+    ASSERT_EQ(medoids.size(), 5u);
+    for (int k = 0; k < 4; ++k)
+        EXPECT_EQ(static_cast<std::size_t>(medoids[k]), bruteMedoid(b.view(), b.truth, k)) << "cluster " << k;
+    EXPECT_EQ(medoids[4], -1);
+
+    // The large-cluster path (candidates nearest the centroid) on the same clusters: within
+    // 0.5% of the optimal sum of distances.
+    MedoidOptions o;
+    o.exactLimit = 10;
+    o.candidates = 16;
+    const auto approx = clusterMedoids(b.view(), c, o);
+    for (int k = 0; k < 4; ++k) {
+        EXPECT_EQ(b.truth[approx[k]], k);
+        EXPECT_LE(sumTo(b.view(), b.truth, approx[k]), 1.005 * sumTo(b.view(), b.truth, medoids[k])) << k;
+    }
+}
+
+TEST(ClusterQuality, DmAndDnEqualANaiveComputation)
+{
+    const auto b = dvtest::makeBlobs(3, 50, 6, 0.8, 33); // overlapping, so Dn is not trivial
+    const FeatureView f = b.view();
+    Clustering c;
+    c.clusters = 3;
+    c.labels = b.truth;
+    const auto medoids = clusterMedoids(f, c);
+
+    double dm = 0, dn = 0;
+    for (std::size_t i = 0; i < f.rows; ++i) {
+        dm += directDistance(f, i, medoids[b.truth[i]]);
+        double nearest = std::numeric_limits<double>::infinity();
+        for (std::size_t j = 0; j < f.rows; ++j) {
+            if (b.truth[j] != b.truth[i])
+                nearest = std::min(nearest, directDistance(f, i, j));
+        }
+        dn += nearest;
+    }
+    dm /= f.rows;
+    dn /= f.rows;
+
+    const ClusterQuality full = clusterQuality(f, b.truth, medoids, nullptr, 2);
+    EXPECT_NEAR(full.dm, dm, 1e-12 * dm);
+    EXPECT_NEAR(full.dn, dn, 1e-9 * dn);
+    EXPECT_EQ(full.dnFullSearches, f.rows);
+
+    // From a short neighbour list: most rows read Dn from it, the rest are searched.
+    KnnOptions ko;
+    ko.neighbours = 4;
+    const KnnGraph knn = buildKnnGraph(f, ko);
+    const ClusterQuality listed = clusterQuality(f, b.truth, medoids, &knn, 2);
+    EXPECT_NEAR(listed.dn, dn, 1e-9 * dn);
+    EXPECT_GT(listed.dnFullSearches, 0u);
+    EXPECT_LT(listed.dnFullSearches, f.rows);
+}
+
+} // namespace

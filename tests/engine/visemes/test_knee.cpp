@@ -1,0 +1,103 @@
+// Knee detection (Kneedle) on curves with a known knee, and the sweep over k on data
+// with five true clusters.
+
+#include "visemetestdata.h"
+
+#include <dv/core/error.h>
+#include <dv/visemes/evaluation.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace dv::visemes;
+
+namespace {
+
+// Piecewise-linear curves with a break at x = 40 + 5 * kneeIndex (the sweep's grid),
+// steep before it and shallow after: the knee is the break.
+struct Curve
+{
+    std::vector<double> x, y;
+};
+
+Curve brokenLine(std::size_t points, std::size_t knee, double steep, double shallow, bool decreasing)
+{
+    Curve c;
+    double y = 0;
+    for (std::size_t i = 0; i < points; ++i) {
+        c.x.push_back(40.0 + 5.0 * static_cast<double>(i));
+        c.y.push_back(decreasing ? -y : y);
+        y += i < knee ? steep : shallow;
+    }
+    return c;
+}
+
+TEST(Knee, FindsTheBreakOfConvexDecreasingCurves)
+{
+    for (std::size_t knee : {5u, 20u, 40u, 80u}) {
+        const Curve c = brokenLine(113, knee, 1.0, 0.05, true);
+        const auto found = findKnee(c.x, c.y);
+        ASSERT_TRUE(found);
+        EXPECT_NEAR(static_cast<double>(*found), static_cast<double>(knee), 1.0) << "knee at " << knee;
+    }
+}
+
+TEST(Knee, FindsTheBreakOfConcaveIncreasingCurves)
+{
+    for (std::size_t knee : {10u, 30u, 60u}) {
+        const Curve c = brokenLine(113, knee, 1.0, 0.05, false);
+        const auto found = findKnee(c.x, c.y);
+        ASSERT_TRUE(found);
+        EXPECT_NEAR(static_cast<double>(*found), static_cast<double>(knee), 1.0) << "knee at " << knee;
+    }
+}
+
+TEST(Knee, FindsTheKneeOfASmoothCurve)
+{
+    // y = 1/x + noise-free: Kneedle's own example family. For y = 1/x on [1, 10] sampled
+    // at 0.1 the maximum of the difference curve, (1 - yn) - xn, is where
+    // d/dx: 1/(x^2 (1 - 0.1)) = 1/9 -> x = sqrt(10) ... the knee of the normalised curve.
+    Curve c;
+    for (int i = 0; i <= 90; ++i) {
+        c.x.push_back(1.0 + 0.1 * i);
+        c.y.push_back(1.0 / c.x.back());
+    }
+    const auto found = findKnee(c.x, c.y);
+    ASSERT_TRUE(found);
+    // Normalised: yn = (1/x - 0.1) / 0.9, xn = (x - 1) / 9; the difference curve's slope
+    // 1/(0.9 x^2) - 1/9 vanishes at x = sqrt(10) = 3.162, index 21.6.
+    EXPECT_NEAR(static_cast<double>(*found), 21.6, 1.0);
+}
+
+TEST(Knee, FlatOrShortCurvesHaveNone)
+{
+    EXPECT_FALSE(findKnee({1, 2, 3}, {4, 4, 4}));
+    EXPECT_FALSE(findKnee({1, 2}, {4, 3}));
+    EXPECT_THROW(findKnee({1, 3, 2}, {4, 3, 1}), dv::Error);
+}
+
+TEST(Sweep, KneeOfFiveClustersIsNearFive)
+{
+    const auto b = dvtest::makeBlobs(5, 80, 20, 2.0, 11);
+    SweepOptions o;
+    o.first = 2;
+    o.last = 16;
+    o.step = 1;
+    o.threads = 2;
+    o.dnNeighbours = 20;
+    const SweepResult graph = sweepClusterCounts(b.view(), o);
+    ASSERT_EQ(graph.points.size(), 15u);
+    EXPECT_NEAR(graph.kneeK, 5, 1) << graph.briefReport();
+    for (const SweepPoint &p : graph.points) {
+        EXPECT_GE(p.dmScaled, 0);
+        EXPECT_LE(p.dmScaled, 1);
+        EXPECT_GE(p.dnScaled, 0);
+        EXPECT_LE(p.dnScaled, 1);
+    }
+    o.method = ClusterMethod::KMeans;
+    const SweepResult kmeans = sweepClusterCounts(b.view(), o);
+    EXPECT_NEAR(kmeans.kneeK, 5, 1) << kmeans.briefReport();
+}
+
+} // namespace
