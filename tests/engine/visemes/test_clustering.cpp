@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <limits>
 #include <numeric>
@@ -150,6 +151,39 @@ TEST(KMeans, RecoversGaussianBlobs)
     EXPECT_GE(kmeansAri(7), kKMeansMinAri);
 }
 
+TEST(KMeans, ResultIsALloydFixedPoint)
+{
+    // Overlapping blobs, so the seeding alone is far from converged: at the end every row
+    // is nearest to the mean of its own cluster, and the inertia is the one of those means.
+    const auto b = dvtest::makeBlobs(4, 100, 8, 0.7, 12);
+    const FeatureView f = b.view();
+    KMeansOptions o; // default tolerance
+    o.clusters = 6;
+    o.maxIterations = 1000;
+    const Clustering c = kmeansPlusPlus(f, o);
+    std::vector<std::vector<double>> mean(6, std::vector<double>(f.cols, 0.0));
+    std::vector<int> count(6, 0);
+    for (std::size_t i = 0; i < f.rows; ++i) {
+        ++count[c.labels[i]];
+        for (std::size_t d = 0; d < f.cols; ++d)
+            mean[c.labels[i]][d] += f.row(i)[d];
+    }
+    double inertia = 0;
+    for (std::size_t i = 0; i < f.rows; ++i) {
+        auto sq = [&](int k) {
+            double s = 0;
+            for (std::size_t d = 0; d < f.cols; ++d)
+                s += std::pow(f.row(i)[d] - mean[k][d] / count[k], 2);
+            return s;
+        };
+        for (int k = 0; k < 6; ++k)
+            ASSERT_LE(sq(c.labels[i]), sq(k) + 1e-9) << "row " << i << " is nearer to cluster " << k;
+        inertia += sq(c.labels[i]);
+    }
+    EXPECT_NEAR(c.inertia, inertia, 1e-9 * inertia);
+    EXPECT_GT(c.iterations, 1);
+}
+
 TEST(KMeans, DeterministicForASeedWhateverTheThreads)
 {
     const auto b = dvtest::makeBlobs(5, 300, 12, 1.0, 4);
@@ -212,6 +246,21 @@ TEST(Medoids, EqualBruteForce)
         EXPECT_EQ(b.truth[approx[k]], k);
         EXPECT_LE(sumTo(b.view(), b.truth, approx[k]), 1.005 * sumTo(b.view(), b.truth, medoids[k])) << k;
     }
+}
+
+TEST(Medoids, AreMediansNotMeans)
+{
+    // On a line, {0, 1, 2, 3, 100}: the sum of distances is least at 2 (102), while the
+    // sum of squares is least at the row nearest the mean 21.2, which is 3. A second
+    // cluster {50, 51} has a tie, broken to the lower row.
+    const std::vector<double> v = {3, 100, 50, 0, 2, 51, 1};
+    const FeatureView f{v.data(), v.size(), 1};
+    Clustering c;
+    c.clusters = 2;
+    c.labels = {0, 0, 1, 0, 0, 1, 0};
+    const auto m = clusterMedoids(f, c);
+    EXPECT_EQ(m[0], 4);
+    EXPECT_EQ(m[1], 2);
 }
 
 TEST(ClusterQuality, DmAndDnEqualANaiveComputation)
