@@ -15,3 +15,5 @@ dv_add_benchmark(bench_io SOURCES bench_io.cpp)
 dv_add_benchmark(bench_sample SOURCES bench_sample.cpp)
 dv_add_benchmark(bench_aam SOURCES bench_aam.cpp)
 dv_add_benchmark(bench_gestures SOURCES bench_gestures.cpp)
+
+dv_add_benchmark(bench_visemes SOURCES bench_visemes.cpp)
