@@ -89,11 +89,13 @@ dv_add_engine_module(sample
 target_include_directories(dv_sample SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 
 # §4.2-4.3: gesture segmentation, HTK-style deltas, the left-to-right HMM background model,
-# MAP adaptation and super-features.
+# MAP adaptation and super-features, and the gesture store (discovery runs, gestures,
+# super-features; the background model as a ModelStore row of kind "hmm").
 dv_add_engine_module(gestures
   SOURCES src/gestures/features.cpp src/gestures/forwardbackward.cpp src/gestures/forwardbackward.h
-          src/gestures/framematrix.cpp src/gestures/hmm.cpp src/gestures/segmentation.cpp src/gestures/ubm.cpp
-  USES core
+          src/gestures/framematrix.cpp src/gestures/gesturestore.cpp src/gestures/hmm.cpp src/gestures/segmentation.cpp
+          src/gestures/ubm.cpp
+  USES core store
   PRIVATE_LIBS Eigen3::Eigen)
 
 # Dynamic visemes from gesture super-features (§4.3-4.5): kNN graph, METIS partitioning,

@@ -26,7 +26,7 @@ target_include_directories(test_ibug SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 # The iBUG photos are third-party: read from the workspace's shared data, not copied here.
 target_compile_definitions(test_ibug PRIVATE DV_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data/real")
 dv_add_engine_test(test_gestures SOURCES gestures/test_segmentation.cpp gestures/test_features.cpp gestures/test_hmm.cpp
-                                 gestures/test_ubmarchive.cpp LABELS gestures)
+                                 gestures/test_ubmarchive.cpp gestures/test_gesturestore.cpp LABELS gestures)
 
 dv_add_engine_test(test_visemes SOURCES visemes/test_clustering.cpp visemes/test_knee.cpp visemes/test_visememodel.cpp
                    LABELS visemes)
