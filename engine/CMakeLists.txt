@@ -100,19 +100,20 @@ dv_add_engine_module(gestures
 
 # Dynamic visemes from gesture super-features (§4.3-4.5): kNN graph, METIS partitioning,
 # k-means++, medoids, Dm/Dn sweep and knee, the viseme model. Takes the super-features as
-# plain arrays, so it does not depend on the gestures module.
+# plain arrays, so it does not depend on the gestures module. The visemes store keeps the
+# model's versions in the project (core store).
 dv_add_engine_module(visemes
   SOURCES src/visemes/blockdistance.h src/visemes/features.cpp src/visemes/graphpartition.cpp
           src/visemes/kmeans.cpp src/visemes/knee.cpp src/visemes/knngraph.cpp src/visemes/medoids.cpp
-          src/visemes/sweep.cpp src/visemes/visememodel.cpp
-  USES core
+          src/visemes/sweep.cpp src/visemes/visememodel.cpp src/visemes/visemestore.cpp
+  USES core store
   PRIVATE_LIBS Eigen3::Eigen METIS::METIS)
 
 # The steps that join modules (annotate, build, track, and later discover and
 # synthesise), so that no module reaches sideways into another.
 dv_add_engine_module(pipeline
-  SOURCES src/pipeline/aamworkflow.cpp src/pipeline/projectreport.cpp
-  USES core io media store aam sample
+  SOURCES src/pipeline/aamworkflow.cpp src/pipeline/discovery.cpp src/pipeline/projectreport.cpp
+  USES core io media store aam sample gestures visemes
   PRIVATE_LIBS ${OpenCV_LIBS})
 target_include_directories(dv_pipeline SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 

@@ -15,6 +15,7 @@ target_link_libraries(test_modelarchive PRIVATE ZLIB::ZLIB)
 dv_add_engine_test(test_tracking SOURCES aam/test_tracking.cpp LABELS aam)
 dv_add_engine_test(test_ibug SOURCES aam/test_ibug.cpp LABELS aam)
 dv_add_engine_test(test_aamworkflow SOURCES pipeline/test_aamworkflow.cpp LABELS aam)
+dv_add_engine_test(test_discovery SOURCES pipeline/test_discovery.cpp LABELS gestures visemes)
 # The tracking test compares with OpenCV's Lucas-Kanade tracker.
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs video)
 target_link_libraries(test_tracking PRIVATE ${OpenCV_LIBS})
@@ -28,6 +29,6 @@ target_compile_definitions(test_ibug PRIVATE DV_SHARED_DATA_DIR="${PROJECT_SOURC
 dv_add_engine_test(test_gestures SOURCES gestures/test_segmentation.cpp gestures/test_features.cpp gestures/test_hmm.cpp
                                  gestures/test_ubmarchive.cpp gestures/test_gesturestore.cpp LABELS gestures)
 
-dv_add_engine_test(test_visemes SOURCES visemes/test_clustering.cpp visemes/test_knee.cpp visemes/test_visememodel.cpp
+dv_add_engine_test(test_visemes SOURCES visemes/test_clustering.cpp visemes/test_knee.cpp visemes/test_visememodel.cpp visemes/test_visemestore.cpp
                    LABELS visemes)
 target_link_libraries(test_visemes PRIVATE ZLIB::ZLIB) # re-checksums a hand-damaged archive

@@ -1,0 +1,166 @@
+#pragma once
+// Viseme discovery over a project (§4.2-4.4), as dvtool and the studio run it: cut every
+// tracked utterance into gestures and store them (a discovery run), train the background
+// HMM over all gestures and store each one's super-feature, then cluster the stored
+// super-features for one k or sweep k and find the knee.
+//
+// Each step reads what the one before stored, so they can be run, inspected and re-run
+// one at a time. Long steps report through the ProgressCallback and throw dv::Cancelled
+// when it says stop; a step writes only at its end, in one transaction, so a cancelled
+// step leaves the project as it was. Errors a user can act on ("track the project first")
+// are dv::Error.
+
+#include "dv/core/progress.h"
+#include "dv/gestures/gesturestore.h"
+#include "dv/gestures/segmentation.h"
+#include "dv/gestures/ubm.h"
+#include "dv/visemes/clustering.h"
+#include "dv/visemes/evaluation.h"
+#include "dv/visemes/features.h"
+#include "dv/visemes/visememodel.h"
+#include "dv/visemes/visemestore.h"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace dv {
+class Project;
+}
+
+namespace dv::pipeline {
+
+// What cutting the project into gestures did. "Phones" are the non-empty intervals of each
+// utterance's phones tier (silences included: a gesture into or out of a pause spans the
+// pause and a phone, as in the paper's figure 7).
+struct SegmentProjectSummary
+{
+    std::int64_t run = 0; // the new discovery run
+    std::int64_t trackModel = 0; // the AAM whose tracks were cut
+    int utterances = 0; // segmented
+    int skipped = 0; // utterances without a track of that model (or too short for one gesture)
+    std::int64_t gestures = 0;
+    std::int64_t frames = 0; // tracked frames of the segmented utterances
+    std::int64_t flaggedFrames = 0;
+    std::int64_t merged = 0; // short pieces joined to a neighbour
+    std::int64_t suppressed = 0; // speed minima on or next to flagged frames, not cut
+    std::int64_t gesturesWithPhones = 0; // gestures of utterances that have a phones tier
+    std::int64_t multiPhoneGestures = 0; // of those, spanning two or more phones
+
+    double meanFrames() const { return gestures ? double(frames) / double(gestures) : 0.0; }
+    double multiPhoneShare() const
+    {
+        return gesturesWithPhones ? double(multiPhoneGestures) / double(gesturesWithPhones) : 0.0;
+    }
+    // "run 2: 412 gestures in 6 utterances (mean 4.2 frames, 93% span 2+ phones); ..."
+    std::string briefReport() const;
+};
+
+// §4.2 over the project: every utterance's track of the newest appearance model (c and
+// flagged per frame, TrackStore) is segmented with `options`, and the gestures are stored
+// as a new discovery run. Throws dv::Error when the project has no model or no track of it.
+SegmentProjectSummary segmentProject(Project &project, const gestures::SegmentOptions &options = {},
+                                     const ProgressCallback &progress = {});
+
+struct SuperFeatureOptions
+{
+    gestures::UbmOptions ubm;
+    gestures::MapOptions map;
+    int deltaWindow = 2; // HTK's DELTAWINDOW and ACCWINDOW
+    std::int64_t run = 0; // the discovery run; 0: the newest
+
+    bool isValid(std::string *error) const;
+};
+
+struct SuperFeatureSummary
+{
+    std::int64_t run = 0;
+    std::int64_t ubmModel = 0; // ModelStore id, kind "hmm"
+    std::int64_t gestures = 0;
+    int dim = 0; // states × 3 × dim c: 180 for the paper's model
+    gestures::UbmSummary ubm;
+    double seconds = 0; // features, training and adaptation
+
+    std::string briefReport() const;
+};
+
+// §4.3 over a discovery run: [c, Δc, ΔΔc] of every gesture (over its utterance's
+// trajectory with flagged frames interpolated, as segmentation saw it), the UBM trained on
+// all of them, and each gesture's MAP super-feature. Stores the UBM as a model of kind
+// "hmm" and the super-features in the run, replacing earlier ones. Progress: training is
+// the first 70%, adaptation the rest.
+SuperFeatureSummary superFeaturesForProject(Project &project, const SuperFeatureOptions &options = {},
+                                            const ProgressCallback &progress = {});
+
+// A run's super-features with what each gesture is, as the visemes module takes them.
+struct DiscoveryData
+{
+    std::int64_t run = 0;
+    std::vector<GestureRef> refs;
+    std::vector<visemes::GestureInfo> gestures; // utterance name, frames, phones
+    std::vector<double> features; // refs.size() × dim, row-major
+    std::size_t dim = 0;
+
+    visemes::FeatureView view() const { return {features.data(), refs.size(), dim}; }
+    double meanFrames() const;
+    double multiPhoneShare() const; // gestures spanning two or more phones
+};
+
+// Throws dv::Error when the run does not exist or has no super-features yet.
+DiscoveryData loadDiscoveryData(Project &project, std::int64_t run = 0);
+
+struct ClusterProjectOptions
+{
+    visemes::ClusterMethod method = visemes::ClusterMethod::Graph;
+    visemes::KnnOptions knn;
+    visemes::SimilarityOptions similarity;
+    visemes::GraphClusterOptions graph; // clusters is set from k
+    visemes::KMeansOptions kmeans; // clusters is set from k
+    visemes::MedoidOptions medoids;
+    std::int64_t run = 0; // 0: the newest
+    // Store the viseme model as a new version (VisemeStore) and make it the current one.
+    bool store = false;
+};
+
+struct ClusterProjectSummary
+{
+    std::int64_t run = 0;
+    int k = 0;
+    std::string method;
+    std::int64_t gestures = 0;
+    double meanFrames = 0;
+    double multiPhoneShare = 0;
+    visemes::ClusterQuality quality; // Dm, Dn, unscaled
+    double purity = 0; // phone-context purity
+    std::int64_t emptyVisemes = 0;
+    visemes::VisemeModel model;
+    std::int64_t visemeVersion = 0; // with options.store: the stored version, now current
+
+    std::string briefReport() const;
+};
+
+// §4.3-4.4: the run's super-features clustered into k visemes (kNN graph + METIS, or
+// k-means++), medoids, Dm and Dn, and the viseme model with each gesture's phones, stored
+// as the current version when options.store. Throws dv::Error when k is not below the
+// number of gestures.
+ClusterProjectSummary clusterProject(Project &project, int k, const ClusterProjectOptions &options = {},
+                                     const ProgressCallback &progress = {});
+
+struct SweepProjectSummary
+{
+    std::int64_t run = 0;
+    std::int64_t gestures = 0;
+    double meanFrames = 0;
+    double multiPhoneShare = 0;
+    visemes::SweepResult sweep; // kneeK is the chosen k
+
+    std::string briefReport() const;
+};
+
+// Figure 5 over the run's super-features: Dm and Dn for k = first, first + step, ... and
+// the knee (sweepClusterCounts). Throws dv::Error when options.last is not below the
+// number of gestures.
+SweepProjectSummary sweepProject(Project &project, const visemes::SweepOptions &options, std::int64_t run = 0,
+                                 const ProgressCallback &progress = {});
+
+} // namespace dv::pipeline

@@ -1,0 +1,164 @@
+// Discovery over a project (dv/pipeline/discovery.h) on synthetic tracks written straight
+// into the TrackStore (smooth random 4-D trajectories with speed minima every few frames,
+// not a tracked video): what segmentProject reports is what it stores, super-features
+// have states × 3 × dim dimensions, clustering and the sweep read them back, and a step
+// cancelled through its ProgressCallback stores nothing.
+
+#include "testutil.h"
+
+#include "dv/aam/trackstore.h"
+#include "dv/core/error.h"
+#include "dv/gestures/gesturestore.h"
+#include "dv/pipeline/discovery.h"
+#include "dv/store/corpusstore.h"
+#include "dv/store/modelstore.h"
+#include "dv/store/project.h"
+#include "dv/visemes/visemestore.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+using dv::Project;
+namespace pipeline = dv::pipeline;
+
+namespace {
+
+constexpr int kDim = 4;
+constexpr int kUtterances = 8;
+constexpr int kFrames = 90;
+
+// A project of kUtterances utterances with a phones tier (one phone per 0.1 s), an "aam"
+// model row and a synthetic track of it per utterance: a sum of sinusoids per dimension,
+// one frame in 30 flagged.
+std::unique_ptr<Project> syntheticProject(const std::filesystem::path &file)
+{
+    auto p = Project::create(file);
+    const auto model = dv::ModelStore(*p).addModel({0, "aam", "aam", "x", "", "", ""}, "not a real model");
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> u(0.5, 2.0);
+    static const char *kPhones[] = {"sil", "b", "aa", "d", "iy", "sh", "uw", "m"};
+    for (int i = 0; i < kUtterances; ++i) {
+        dv::Utterance utt;
+        utt.name = "u" + std::to_string(i);
+        utt.fps = dv::TimeBase(30, 1);
+        utt.frameCount = kFrames;
+        utt.duration = kFrames / 30.0;
+        dv::Tier phones = dv::Tier::intervalTier("phones", 0, utt.duration);
+        phones.intervals.clear();
+        for (int k = 0; 0.1 * k < utt.duration - 1e-9; ++k)
+            phones.intervals.push_back({0.1 * k, std::min(utt.duration, 0.1 * (k + 1)), kPhones[(i + 3 * k) % 8]});
+        utt.tiers.tiers = {phones};
+        utt.tiers.updateRange();
+        const auto id = dv::CorpusStore(*p).addUtterance(utt);
+        std::vector<dv::StoredTrackFrame> frames;
+        double freq[kDim], phase[kDim];
+        for (int d = 0; d < kDim; ++d)
+            freq[d] = u(rng), phase[d] = 3 * u(rng);
+        for (int f = 0; f < kFrames; ++f) {
+            dv::StoredTrackFrame fr;
+            fr.frame = f;
+            fr.points = {{0, 0}, {1, 1}};
+            for (int d = 0; d < kDim; ++d)
+                fr.params.push_back(std::sin(2 * M_PI * freq[d] * f / 30.0 * 3 + phase[d]) * (1 + d));
+            fr.flagged = f % 30 == 17;
+            frames.push_back(fr);
+        }
+        dv::TrackStore(*p).setTrack(id, model, frames);
+    }
+    return p;
+}
+
+} // namespace
+
+TEST(Discovery, SegmentSuperFeaturesClusterAndSweepOnSyntheticTracks)
+{
+    dvtest::TempDir dir;
+    auto p = syntheticProject(dir / "d.dvproj");
+    EXPECT_THROW(pipeline::loadDiscoveryData(*p), dv::Error); // nothing segmented yet
+
+    const auto seg = pipeline::segmentProject(*p);
+    EXPECT_EQ(seg.run, 1);
+    EXPECT_EQ(seg.utterances, kUtterances);
+    EXPECT_EQ(seg.frames, kUtterances * kFrames);
+    EXPECT_EQ(seg.flaggedFrames, kUtterances * 3);
+    const dv::GestureStore store(*p);
+    EXPECT_EQ(store.gestureCount(seg.run), seg.gestures);
+    EXPECT_GT(seg.gestures, kUtterances * 5);
+    EXPECT_EQ(seg.gesturesWithPhones, seg.gestures);
+    EXPECT_GT(seg.multiPhoneGestures, 0);
+    EXPECT_NE(seg.briefReport().find(std::to_string(seg.gestures) + " gestures in 8 utterances"), std::string::npos)
+        << seg.briefReport();
+
+    const auto sf = pipeline::superFeaturesForProject(*p);
+    EXPECT_EQ(sf.run, seg.run);
+    EXPECT_EQ(sf.gestures, seg.gestures);
+    EXPECT_EQ(sf.dim, 3 * 3 * kDim);
+    const auto stored = store.superFeatures(seg.run);
+    ASSERT_TRUE(stored);
+    EXPECT_EQ(stored->ubmModel, sf.ubmModel);
+    EXPECT_EQ(std::int64_t(stored->gestures.size()), seg.gestures);
+    EXPECT_EQ(dv::ModelStore(*p).models("hmm").size(), 1u);
+
+    const auto data = pipeline::loadDiscoveryData(*p);
+    EXPECT_NEAR(data.meanFrames(), seg.meanFrames(), 1e-12);
+    EXPECT_NEAR(data.multiPhoneShare(), seg.multiPhoneShare(), 1e-12);
+
+    pipeline::ClusterProjectOptions co;
+    co.store = true;
+    const auto c = pipeline::clusterProject(*p, 6, co);
+    EXPECT_EQ(c.k, 6);
+    EXPECT_EQ(c.gestures, seg.gestures);
+    EXPECT_EQ(c.model.visemeCount(), 6);
+    EXPECT_GT(c.quality.dn, 0);
+    EXPECT_GT(c.purity, 0);
+    EXPECT_EQ(c.visemeVersion, 1);
+    EXPECT_EQ(dv::VisemeStore(*p).current()->visemes, 6);
+    EXPECT_THROW(pipeline::clusterProject(*p, int(seg.gestures)), dv::Error);
+
+    dv::visemes::SweepOptions so;
+    so.first = 4;
+    so.last = 20;
+    so.step = 4;
+    const auto w = pipeline::sweepProject(*p, so);
+    EXPECT_EQ(w.sweep.points.size(), 5u);
+    EXPECT_GE(w.sweep.kneeK, 4);
+    EXPECT_LE(w.sweep.kneeK, 20);
+}
+
+TEST(Discovery, CancelledStepsStoreNothing)
+{
+    dvtest::TempDir dir;
+    auto p = syntheticProject(dir / "c.dvproj");
+    int calls = 0;
+    const dv::ProgressCallback stopLate = [&](double, std::string_view) { return ++calls < 5; };
+    EXPECT_THROW(pipeline::segmentProject(*p, {}, stopLate), dv::Cancelled);
+    EXPECT_FALSE(dv::GestureStore(*p).newestRun());
+
+    const auto seg = pipeline::segmentProject(*p);
+    // Stop at the second report (training reports at least once, storing once more; how
+    // often the threads poll in between depends on timing): no model, no super-features.
+    calls = 0;
+    const dv::ProgressCallback stopSecond = [&](double, std::string_view) { return ++calls < 2; };
+    EXPECT_THROW(pipeline::superFeaturesForProject(*p, {}, stopSecond), dv::Cancelled);
+    EXPECT_EQ(calls, 2);
+    EXPECT_TRUE(dv::ModelStore(*p).models("hmm").empty());
+    EXPECT_FALSE(dv::GestureStore(*p).superFeatures(seg.run));
+    // Stop at the last moment, just before storing: still nothing.
+    const dv::ProgressCallback stopAtEnd = [&](double f, std::string_view) { return f < 0.999; };
+    EXPECT_THROW(pipeline::superFeaturesForProject(*p, {}, stopAtEnd), dv::Cancelled);
+    EXPECT_TRUE(dv::ModelStore(*p).models("hmm").empty());
+}
+
+TEST(Discovery, NoTracksSaysWhatToDo)
+{
+    dvtest::TempDir dir;
+    auto p = Project::create(dir / "e.dvproj");
+    try {
+        pipeline::segmentProject(*p);
+        FAIL() << "no error";
+    } catch (const dv::Error &e) {
+        EXPECT_NE(std::string(e.what()).find("the project has no appearance model"), std::string::npos) << e.what();
+    }
+}
