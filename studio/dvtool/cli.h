@@ -120,6 +120,7 @@ void registerProjectCommands(Cli &cli);
 void registerLabelCommands(Cli &cli);
 void registerSampleCommands(Cli &cli);
 void registerAamCommands(Cli &cli);
+void registerDiscoverCommands(Cli &cli);
 
 QList<Option> newFromSampleOptions();
 int generateSampleIntoProject(Invocation &inv, dv::Project &project);

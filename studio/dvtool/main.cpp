@@ -15,5 +15,6 @@ int main(int argc, char *argv[])
     dvtool::registerLabelCommands(cli);
     dvtool::registerSampleCommands(cli);
     dvtool::registerAamCommands(cli);
+    dvtool::registerDiscoverCommands(cli);
     return cli.run(QCoreApplication::arguments());
 }

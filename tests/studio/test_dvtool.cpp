@@ -1,8 +1,11 @@
 // dvtool as a user meets it: help, version, usage errors, and a whole import / info /
 // export cycle on the real GRID clips, run as a separate process.
 
+#include "dv/gestures/gesturestore.h"
+#include "dv/store/corpusstore.h"
 #include "dv/store/modelstore.h"
 #include "dv/store/project.h"
+#include "dv/visemes/visemestore.h"
 #include "uitestsupport.h"
 
 #include <QDir>
@@ -61,6 +64,9 @@ private slots:
     void importInfoExportCycle();
     void malformedLabelsAreNamedWithTheirLine();
     void sampleAnnotateBuildTrackCycle();
+
+private:
+    void discoveryOnTrackedSample(const QString &project);
 };
 
 void test_Dvtool::helpAndVersion()
@@ -82,7 +88,8 @@ void test_Dvtool::helpAndVersion()
 void test_Dvtool::everyCommandHasHelp_data()
 {
     QTest::addColumn<QString>("command");
-    for (const char *cmd : {"new", "import", "info", "labels", "formats", "plugins"})
+    for (const char *cmd : {"new", "import", "info", "labels", "formats", "plugins", "segment", "superfeatures", "cluster",
+                            "discover"})
         QTest::newRow(cmd) << QString::fromLatin1(cmd);
 }
 
@@ -255,6 +262,10 @@ void test_Dvtool::sampleAnnotateBuildTrackCycle()
     QCOMPARE(tracked, frames);
     QCOMPARE(annotated, 20);
 
+    discoveryOnTrackedSample(project);
+    if (QTest::currentTestFailed())
+        return;
+
     // Pictures of the modes, and the landmarks out and back in.
     r = dvtool({QStringLiteral("aam"), QStringLiteral("modes"), project, QStringLiteral("--png"), dir.filePath(QStringLiteral("modes"))});
     QVERIFY2(r.code == 0, qPrintable(r.err));
@@ -292,6 +303,128 @@ void test_Dvtool::sampleAnnotateBuildTrackCycle()
     QCOMPARE(r.code, 1);
     QVERIFY2(r.err.contains(QStringLiteral("(flipped) cannot be used: the stored appearance model is damaged: its checksum")),
              qPrintable(r.err));
+}
+
+// Viseme discovery on the tracked synthetic sample corpus (6 rendered sentences, not
+// recorded speech): each step's printed counts agree with what the project stores.
+void test_Dvtool::discoveryOnTrackedSample(const QString &project)
+{
+    // What run `run` stores: gestures, their mean length, and the share spanning 2+ phones.
+    struct Stored
+    {
+        qint64 gestures = 0;
+        double meanFrames = 0;
+        double multiPhone = 0;
+        int superFeatures = 0;
+        int dim = 0;
+    };
+    const auto stored = [&](std::int64_t run) {
+        Stored s;
+        auto p = dv::Project::open(project.toStdString(), dv::OpenMode::ReadOnly);
+        const dv::GestureStore store(*p);
+        const dv::CorpusStore corpus(*p);
+        qint64 frames = 0, multi = 0;
+        for (const auto &[utterance, gs] : store.allGestures(run)) {
+            const dv::Utterance u = corpus.loadUtterance(utterance);
+            const auto phones = dv::gestures::overlappedPhoneLabels(gs, u.tiers.tiers[u.tiers.phonesTier()], u.fps);
+            for (std::size_t i = 0; i < gs.size(); ++i) {
+                frames += gs[i].frames();
+                multi += phones[i].size() >= 2 ? 1 : 0;
+            }
+            s.gestures += qint64(gs.size());
+        }
+        s.meanFrames = s.gestures ? double(frames) / double(s.gestures) : 0;
+        s.multiPhone = s.gestures ? 100.0 * double(multi) / double(s.gestures) : 0;
+        if (const auto sf = store.superFeatures(run)) {
+            s.superFeatures = int(sf->gestures.size());
+            s.dim = sf->dim;
+        }
+        return s;
+    };
+    const QRegularExpression segmented(QStringLiteral(
+        "discovery run (\\d+): (\\d+) gestures in 6 utterances \\(tracks of model 1\\), mean ([0-9.]+) frames, "
+        "(\\d+)% span 2 or more phones"));
+
+    Run r = dvtool({QStringLiteral("cluster"), project, QStringLiteral("--k"), QStringLiteral("5")});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains(QStringLiteral("no gestures yet; cut them with 'dvtool segment' first")), qPrintable(r.err));
+    r = dvtool({QStringLiteral("segment"), project});
+    QVERIFY2(r.code == 0, qPrintable(r.err));
+    QRegularExpressionMatch m = segmented.match(r.out);
+    QVERIFY2(m.hasMatch(), qPrintable(r.out));
+    QCOMPARE(m.captured(1).toInt(), 1);
+    Stored s = stored(1);
+    QCOMPARE(m.captured(2).toLongLong(), s.gestures);
+    QVERIFY2(s.gestures > 45, qPrintable(r.out)); // enough for the sweeps to k = 40 below
+    QCOMPARE(m.captured(3), QString::number(s.meanFrames, 'f', 1));
+    QCOMPARE(m.captured(4).toInt(), qRound(s.multiPhone));
+    QCOMPARE(s.superFeatures, 0);
+
+    r = dvtool({QStringLiteral("cluster"), project, QStringLiteral("--k"), QStringLiteral("5")});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains(QStringLiteral("no super-features yet; compute them with 'dvtool superfeatures' first")),
+             qPrintable(r.err));
+    r = dvtool({QStringLiteral("superfeatures"), project});
+    QVERIFY2(r.code == 0, qPrintable(r.err));
+    m = QRegularExpression(QStringLiteral("discovery run 1: (\\d+) super-features of (\\d+) dimensions")).match(r.out);
+    QVERIFY2(m.hasMatch(), qPrintable(r.out));
+    s = stored(1);
+    QCOMPARE(m.captured(1).toLongLong(), s.gestures);
+    QCOMPARE(s.superFeatures, int(s.gestures));
+    QCOMPARE(m.captured(2).toInt(), s.dim);
+    // 3 states × [c, Δc, ΔΔc] of the model's c.
+    QCOMPARE(s.dim % 9, 0);
+
+    r = dvtool({QStringLiteral("cluster"), project, QStringLiteral("--k"), QStringLiteral("8")});
+    QVERIFY2(r.code == 0, qPrintable(r.err));
+    QVERIFY2(r.out.contains(QStringLiteral("discovery run 1: %1 gestures (mean %2 frames, %3% span 2 or more phones) in 8 "
+                                           "visemes by metis-kway")
+                                .arg(s.gestures)
+                                .arg(QString::number(s.meanFrames, 'f', 1))
+                                .arg(qRound(s.multiPhone))),
+             qPrintable(r.out));
+    QVERIFY2(r.out.contains(QStringLiteral("stored as viseme model version 1 (current)")), qPrintable(r.out));
+    {
+        auto p = dv::Project::open(project.toStdString(), dv::OpenMode::ReadOnly);
+        const dv::VisemeStore visemes(*p);
+        QCOMPARE(int(visemes.versions().size()), 1);
+        QCOMPARE(visemes.current()->visemes, 8);
+        QCOMPARE(visemes.current()->gestureRun, 1);
+        QCOMPARE(qint64(visemes.load(visemes.current()->id).gestureCount()), s.gestures);
+    }
+    r = dvtool({QStringLiteral("cluster"), project, QStringLiteral("--sweep"), QStringLiteral("4:40:4"),
+                QStringLiteral("--table")});
+    QVERIFY2(r.code == 0, qPrintable(r.err));
+    m = QRegularExpression(QStringLiteral("Knee: k = (\\d+)")).match(r.out);
+    QVERIFY2(m.hasMatch(), qPrintable(r.out));
+    const int knee = m.captured(1).toInt();
+    QVERIFY2(knee >= 4 && knee <= 40 && knee % 4 == 0, qPrintable(r.out));
+    QVERIFY2(r.out.contains(QStringLiteral("sweep over 10 values of k (4..40) on %1 x %2").arg(s.gestures).arg(s.dim)),
+             qPrintable(r.out));
+    QVERIFY2(r.out.startsWith(QStringLiteral("k\tDm\tDn")), qPrintable(r.out));
+    r = dvtool({QStringLiteral("cluster"), project, QStringLiteral("--sweep"), QStringLiteral("40:6000:5")});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains(QStringLiteral("k up to 6000 needs more than %1 gestures").arg(s.gestures)), qPrintable(r.err));
+    r = dvtool({QStringLiteral("cluster"), project, QStringLiteral("--sweep"), QStringLiteral("40-600")});
+    QCOMPARE(r.code, 2);
+
+    // All in one: a second run over the same tracks finds the same gestures.
+    r = dvtool({QStringLiteral("discover"), project, QStringLiteral("--sweep"), QStringLiteral("4:40:4")});
+    QVERIFY2(r.code == 0, qPrintable(r.err));
+    m = segmented.match(r.out);
+    QVERIFY2(m.hasMatch(), qPrintable(r.out));
+    QCOMPARE(m.captured(1).toInt(), 2);
+    const Stored s2 = stored(2);
+    QCOMPARE(s2.gestures, s.gestures);
+    QCOMPARE(s2.superFeatures, int(s.gestures));
+    m = QRegularExpression(QStringLiteral("Knee: k = (\\d+)")).match(r.out);
+    QVERIFY2(m.hasMatch(), qPrintable(r.out));
+    QVERIFY2(r.out.contains(QStringLiteral("in %1 visemes by metis-kway").arg(m.captured(1))), qPrintable(r.out));
+    auto p = dv::Project::open(project.toStdString(), dv::OpenMode::ReadOnly);
+    const dv::VisemeStore visemes(*p);
+    QCOMPARE(int(visemes.versions().size()), 2);
+    QCOMPARE(visemes.current()->gestureRun, 2);
+    QCOMPARE(visemes.current()->visemes, m.captured(1).toInt());
 }
 
 QTEST_GUILESS_MAIN(test_Dvtool)

@@ -1,0 +1,348 @@
+// dvtool segment | superfeatures | cluster | discover: viseme discovery (§4.2-4.4) over a
+// tracked project, one step at a time or all at once.
+
+#include "cli.h"
+
+#include "dv/core/error.h"
+#include "dv/pipeline/discovery.h"
+#include "dv/plugin/qtconvert.h"
+#include "dv/store/project.h"
+
+#include <QRegularExpression>
+
+namespace dvtool {
+
+namespace {
+
+std::unique_ptr<dv::Project> openProject(Invocation &inv, dv::OpenMode mode, int *code)
+{
+    try {
+        return dv::Project::open(dv::toPath(inv.args().at(0)), mode);
+    } catch (const dv::Error &e) {
+        *code = inv.fail(dv::toQString(e.what()));
+        return nullptr;
+    }
+}
+
+bool wholeNumber(Invocation &inv, const QString &option, int minimum, int *value, int *code)
+{
+    if (!inv.isSet(option))
+        return true;
+    bool ok = false;
+    const int v = inv.value(option).toInt(&ok);
+    if (!ok || v < minimum) {
+        *code = inv.usageError(
+            Tr::tr("--%1 needs a whole number of at least %2, not '%3'").arg(option).arg(minimum).arg(inv.value(option)));
+        return false;
+    }
+    *value = v;
+    return true;
+}
+
+bool runOption(Invocation &inv, std::int64_t *run, int *code)
+{
+    int r = 0;
+    if (!wholeNumber(inv, QStringLiteral("run"), 1, &r, code))
+        return false;
+    *run = r;
+    return true;
+}
+
+bool segmentOptions(Invocation &inv, dv::gestures::SegmentOptions *o, int *code)
+{
+    if (inv.isSet(QStringLiteral("cut-at"))) {
+        const QString v = inv.value(QStringLiteral("cut-at"));
+        if (v == QStringLiteral("minima"))
+            o->cutAt = dv::gestures::CutAt::Minima;
+        else if (v == QStringLiteral("extrema"))
+            o->cutAt = dv::gestures::CutAt::MinimaAndMaxima;
+        else {
+            *code = inv.usageError(Tr::tr("--cut-at is 'minima' or 'extrema', not '%1'").arg(v));
+            return false;
+        }
+    }
+    if (inv.isSet(QStringLiteral("smoothing")) && !inv.number(QStringLiteral("smoothing"), &o->smoothingSeconds, code))
+        return false;
+    if (!wholeNumber(inv, QStringLiteral("min-frames"), 1, &o->minFrames, code))
+        return false;
+    std::string why;
+    if (!o->isValid(&why)) {
+        *code = inv.usageError(dv::toQString(why));
+        return false;
+    }
+    return true;
+}
+
+bool superFeatureOptions(Invocation &inv, dv::pipeline::SuperFeatureOptions *o, int *code)
+{
+    if (inv.isSet(QStringLiteral("tau")) && !inv.number(QStringLiteral("tau"), &o->map.tau, code))
+        return false;
+    if (!wholeNumber(inv, QStringLiteral("iterations"), 0, &o->ubm.maxIterations, code))
+        return false;
+    std::string why;
+    if (!o->isValid(&why)) {
+        *code = inv.usageError(dv::toQString(why));
+        return false;
+    }
+    return true;
+}
+
+bool methodOption(Invocation &inv, dv::visemes::ClusterMethod *m, int *code)
+{
+    const QString v = inv.value(QStringLiteral("method"), QStringLiteral("graph"));
+    if (v == QStringLiteral("graph"))
+        *m = dv::visemes::ClusterMethod::Graph;
+    else if (v == QStringLiteral("kmeans"))
+        *m = dv::visemes::ClusterMethod::KMeans;
+    else {
+        *code = inv.usageError(Tr::tr("--method is 'graph' or 'kmeans', not '%1'").arg(v));
+        return false;
+    }
+    return true;
+}
+
+// "40:600:5" -> first, last, step.
+bool sweepRange(Invocation &inv, const QString &text, dv::visemes::SweepOptions *o, int *code)
+{
+    static const QRegularExpression range(QStringLiteral("^(\\d+):(\\d+):(\\d+)$"));
+    const auto m = range.match(text);
+    if (!m.hasMatch()) {
+        *code = inv.usageError(Tr::tr("--sweep needs FIRST:LAST:STEP such as 40:600:5, not '%1'").arg(text));
+        return false;
+    }
+    o->first = m.captured(1).toInt();
+    o->last = m.captured(2).toInt();
+    o->step = m.captured(3).toInt();
+    std::string why;
+    if (!o->isValid(&why)) {
+        *code = inv.usageError(dv::toQString(why));
+        return false;
+    }
+    return true;
+}
+
+void printSweepTable(Invocation &inv, const dv::visemes::SweepResult &r)
+{
+    inv.out() << "k\tDm\tDn\tDm_scaled\tDn_scaled\n";
+    for (const dv::visemes::SweepPoint &p : r.points)
+        inv.out() << p.k << '\t' << p.dm << '\t' << p.dn << '\t' << p.dmScaled << '\t' << p.dnScaled << '\n';
+}
+
+template<typename F>
+int guarded(Invocation &inv, F &&f)
+{
+    try {
+        const int code = f();
+        inv.endProgress();
+        return code;
+    } catch (const dv::Error &e) {
+        inv.endProgress();
+        return inv.fail(dv::toQString(e.what()));
+    } catch (const dv::Cancelled &) {
+        inv.endProgress();
+        return inv.fail(Tr::tr("interrupted; nothing of this step was stored"));
+    }
+}
+
+int runSegment(Invocation &inv)
+{
+    int code = 0;
+    dv::gestures::SegmentOptions o;
+    if (!segmentOptions(inv, &o, &code))
+        return code;
+    auto project = openProject(inv, dv::OpenMode::ReadWrite, &code);
+    if (!project)
+        return code;
+    return guarded(inv, [&] {
+        const auto s = dv::pipeline::segmentProject(*project, o, inv.progress());
+        inv.out() << Tr::tr("Segmented: %1").arg(dv::toQString(s.briefReport())) << Qt::endl;
+        return int(Success);
+    });
+}
+
+int runSuperFeatures(Invocation &inv)
+{
+    int code = 0;
+    dv::pipeline::SuperFeatureOptions o;
+    if (!superFeatureOptions(inv, &o, &code) || !runOption(inv, &o.run, &code))
+        return code;
+    auto project = openProject(inv, dv::OpenMode::ReadWrite, &code);
+    if (!project)
+        return code;
+    return guarded(inv, [&] {
+        const auto s = dv::pipeline::superFeaturesForProject(*project, o, inv.progress());
+        inv.out() << Tr::tr("Super-features: %1").arg(dv::toQString(s.briefReport())) << Qt::endl;
+        return int(Success);
+    });
+}
+
+int runCluster(Invocation &inv)
+{
+    int code = 0;
+    std::int64_t run = 0;
+    if (!runOption(inv, &run, &code))
+        return code;
+    dv::visemes::ClusterMethod method = dv::visemes::ClusterMethod::Graph;
+    if (!methodOption(inv, &method, &code))
+        return code;
+    const bool sweep = inv.isSet(QStringLiteral("sweep"));
+    if (sweep == inv.isSet(QStringLiteral("k")))
+        return inv.usageError(Tr::tr("give either --k K or --sweep FIRST:LAST:STEP"));
+    dv::visemes::SweepOptions so;
+    so.method = method;
+    int k = 0;
+    if (sweep ? !sweepRange(inv, inv.value(QStringLiteral("sweep")), &so, &code)
+              : !wholeNumber(inv, QStringLiteral("k"), 2, &k, &code))
+        return code;
+    auto project = openProject(inv, sweep ? dv::OpenMode::ReadOnly : dv::OpenMode::ReadWrite, &code);
+    if (!project)
+        return code;
+    return guarded(inv, [&] {
+        if (sweep) {
+            const auto s = dv::pipeline::sweepProject(*project, so, run, inv.progress());
+            inv.endProgress();
+            if (inv.isSet(QStringLiteral("table")))
+                printSweepTable(inv, s.sweep);
+            inv.out() << Tr::tr("Sweep: %1").arg(dv::toQString(s.briefReport())) << Qt::endl;
+            inv.out() << Tr::tr("Knee: k = %1").arg(s.sweep.kneeK) << Qt::endl;
+        } else {
+            dv::pipeline::ClusterProjectOptions co;
+            co.method = method;
+            co.run = run;
+            co.store = true;
+            const auto s = dv::pipeline::clusterProject(*project, k, co, inv.progress());
+            inv.endProgress();
+            inv.out() << Tr::tr("Clustered: %1").arg(dv::toQString(s.briefReport())) << Qt::endl;
+        }
+        return int(Success);
+    });
+}
+
+int runDiscover(Invocation &inv)
+{
+    int code = 0;
+    dv::gestures::SegmentOptions seg;
+    dv::pipeline::SuperFeatureOptions sfo;
+    dv::visemes::SweepOptions so;
+    if (!segmentOptions(inv, &seg, &code) || !superFeatureOptions(inv, &sfo, &code) ||
+        !methodOption(inv, &so.method, &code) ||
+        !sweepRange(inv, inv.value(QStringLiteral("sweep"), QStringLiteral("40:600:5")), &so, &code))
+        return code;
+    auto project = openProject(inv, dv::OpenMode::ReadWrite, &code);
+    if (!project)
+        return code;
+    return guarded(inv, [&] {
+        const auto s = dv::pipeline::segmentProject(*project, seg, inv.progress());
+        inv.endProgress();
+        inv.out() << Tr::tr("Segmented: %1").arg(dv::toQString(s.briefReport())) << Qt::endl;
+        sfo.run = s.run;
+        const auto f = dv::pipeline::superFeaturesForProject(*project, sfo, inv.progress());
+        inv.endProgress();
+        inv.out() << Tr::tr("Super-features: %1").arg(dv::toQString(f.briefReport())) << Qt::endl;
+        // A small corpus has fewer gestures than the paper's sweep reaches: end it below them.
+        if (std::int64_t(so.last) >= f.gestures) {
+            const int last = so.first + (int(f.gestures - 1) - so.first) / so.step * so.step;
+            if (last < so.first + 2 * so.step)
+                throw dv::Error("the project has " + std::to_string(f.gestures) + " gestures, too few for a sweep from k = "
+                                + std::to_string(so.first) + "; give a smaller --sweep");
+            inv.out() << Tr::tr("The sweep ends at k = %1, below the %2 gestures").arg(last).arg(f.gestures) << Qt::endl;
+            so.last = last;
+        }
+        const auto w = dv::pipeline::sweepProject(*project, so, s.run, inv.progress());
+        inv.endProgress();
+        inv.out() << Tr::tr("Sweep: %1").arg(dv::toQString(w.briefReport())) << Qt::endl;
+        inv.out() << Tr::tr("Knee: k = %1").arg(w.sweep.kneeK) << Qt::endl;
+        dv::pipeline::ClusterProjectOptions co;
+        co.method = so.method;
+        co.run = s.run;
+        co.store = true;
+        const auto c = dv::pipeline::clusterProject(*project, w.sweep.kneeK, co, inv.progress());
+        inv.out() << Tr::tr("Clustered: %1").arg(dv::toQString(c.briefReport())) << Qt::endl;
+        return int(Success);
+    });
+}
+
+QList<Option> segmentOptionList()
+{
+    return {{QStringLiteral("cut-at"), QChar(), QStringLiteral("WHERE"),
+             Tr::tr("'minima' of speed (default) or every 'extrema' (minima and maxima)")},
+            {QStringLiteral("smoothing"), QChar(), QStringLiteral("SECONDS"),
+             Tr::tr("Gaussian sigma smoothing the speed (default 1/30 s; 0: none)")},
+            {QStringLiteral("min-frames"), QChar(), QStringLiteral("N"), Tr::tr("Shortest gesture in frames (default 3)")}};
+}
+
+QList<Option> superFeatureOptionList()
+{
+    return {{QStringLiteral("tau"), QChar(), QStringLiteral("T"), Tr::tr("MAP weight of the background means (default 10)")},
+            {QStringLiteral("iterations"), QChar(), QStringLiteral("N"),
+             Tr::tr("Baum-Welch re-estimations at most (default 20)")}};
+}
+
+Option runOptionHelp()
+{
+    return {QStringLiteral("run"), QChar(), QStringLiteral("N"), Tr::tr("The discovery run (default: the newest)")};
+}
+
+Option methodOptionHelp()
+{
+    return {QStringLiteral("method"), QChar(), QStringLiteral("M"),
+            Tr::tr("'graph' (kNN graph + METIS, default) or 'kmeans' (k-means++)")};
+}
+
+} // namespace
+
+void registerDiscoverCommands(Cli &cli)
+{
+    cli.add({QStringLiteral("segment"),
+             Tr::tr("Cut the tracked utterances into visual gestures"),
+             QStringLiteral("PROJECT"),
+             Tr::tr("Cuts every utterance's track of the newest appearance model into gestures at the minima of the "
+                    "smoothed speed |dc/dt| (§4.2), with flagged frames interpolated and never cut at, and stores "
+                    "them as a new discovery run. Prints the number of gestures, their mean length in frames and the "
+                    "share spanning two or more phones."),
+             segmentOptionList(),
+             1,
+             1,
+             runSegment});
+    QList<Option> sfOptions = superFeatureOptionList();
+    sfOptions << runOptionHelp();
+    cli.add({QStringLiteral("superfeatures"),
+             Tr::tr("Train the gesture background HMM and compute each gesture's super-feature"),
+             QStringLiteral("PROJECT"),
+             Tr::tr("Trains the 3-state left-to-right background HMM on [c, dc, ddc] of every gesture of a discovery "
+                    "run by Baum-Welch, MAP-adapts its means to each gesture and stores the adapted means minus the "
+                    "background means (180-D for a 20-D c) with the run, and the HMM as a model (§4.3)."),
+             sfOptions,
+             1,
+             1,
+             runSuperFeatures});
+    cli.add({QStringLiteral("cluster"),
+             Tr::tr("Cluster the super-features into dynamic visemes, or sweep k and find the knee"),
+             QStringLiteral("PROJECT (--k K | --sweep FIRST:LAST:STEP)"),
+             Tr::tr("With --k, partitions the kNN similarity graph of the run's super-features into K visemes with "
+                    "METIS (or k-means++), prints Dm, Dn and phone-context purity, and stores the viseme model as the project's new current version. With --sweep (the paper: "
+                    "40:600:5), measures Dm and Dn for every k of the range and prints the knee (Kneedle) (§4.4)."),
+             {{QStringLiteral("k"), QChar(), QStringLiteral("K"), Tr::tr("Number of visemes")},
+              {QStringLiteral("sweep"), QChar(), QStringLiteral("FIRST:LAST:STEP"), Tr::tr("Sweep k over this range")},
+              {QStringLiteral("table"), QChar(), {}, Tr::tr("With --sweep: print k, Dm and Dn per k, tab-separated")},
+              methodOptionHelp(),
+              runOptionHelp()},
+             1,
+             1,
+             runCluster});
+    QList<Option> dOptions = segmentOptionList();
+    dOptions << superFeatureOptionList() << methodOptionHelp()
+             << Option{QStringLiteral("sweep"), QChar(), QStringLiteral("FIRST:LAST:STEP"),
+                       Tr::tr("The sweep's range (default 40:600:5, ended below the gesture count)")};
+    cli.add({QStringLiteral("discover"),
+             Tr::tr("Segment, compute super-features, sweep k and cluster at the knee, in one go"),
+             QStringLiteral("PROJECT"),
+             Tr::tr("Runs segment, superfeatures, cluster --sweep and cluster --k at the knee on a tracked project, "
+                    "with the defaults of each, and prints each step's report."),
+             dOptions,
+             1,
+             1,
+             runDiscover});
+}
+
+} // namespace dvtool
