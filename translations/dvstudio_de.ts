@@ -1876,6 +1876,130 @@ residuum</translation>
         <source>note: %1</source>
         <translation>Hinweis: %1</translation>
     </message>
+    <message>
+        <source>--%1 needs a whole number of at least %2, not &apos;%3&apos;</source>
+        <translation>--%1 braucht eine ganze Zahl von mindestens %2, nicht »%3«</translation>
+    </message>
+    <message>
+        <source>--cut-at is &apos;minima&apos; or &apos;extrema&apos;, not &apos;%1&apos;</source>
+        <translation>--cut-at ist »minima« oder »extrema«, nicht »%1«</translation>
+    </message>
+    <message>
+        <source>--method is &apos;graph&apos; or &apos;kmeans&apos;, not &apos;%1&apos;</source>
+        <translation>--method ist »graph« oder »kmeans«, nicht »%1«</translation>
+    </message>
+    <message>
+        <source>--sweep needs FIRST:LAST:STEP such as 40:600:5, not &apos;%1&apos;</source>
+        <translation>--sweep braucht ERSTES:LETZTES:SCHRITT wie 40:600:5, nicht »%1«</translation>
+    </message>
+    <message>
+        <source>interrupted; nothing of this step was stored</source>
+        <translation>unterbrochen; von diesem Schritt wurde nichts gespeichert</translation>
+    </message>
+    <message>
+        <source>Segmented: %1</source>
+        <translation>Segmentiert: %1</translation>
+    </message>
+    <message>
+        <source>Super-features: %1</source>
+        <translation>Super-Merkmale: %1</translation>
+    </message>
+    <message>
+        <source>give either --k K or --sweep FIRST:LAST:STEP</source>
+        <translation>entweder --k K oder --sweep ERSTES:LETZTES:SCHRITT angeben</translation>
+    </message>
+    <message>
+        <source>Sweep: %1</source>
+        <translation>Durchlauf: %1</translation>
+    </message>
+    <message>
+        <source>Knee: k = %1</source>
+        <translation>Knie: k = %1</translation>
+    </message>
+    <message>
+        <source>Clustered: %1</source>
+        <translation>Gruppiert: %1</translation>
+    </message>
+    <message>
+        <source>The sweep ends at k = %1, below the %2 gestures</source>
+        <translation>Der Durchlauf endet bei k = %1, unter den %2 Gesten</translation>
+    </message>
+    <message>
+        <source>&apos;minima&apos; of speed (default) or every &apos;extrema&apos; (minima and maxima)</source>
+        <translation>»minima« der Geschwindigkeit (Vorgabe) oder alle »extrema« (Minima und Maxima)</translation>
+    </message>
+    <message>
+        <source>Gaussian sigma smoothing the speed (default 1/30 s; 0: none)</source>
+        <translation>Gauß-Sigma zum Glätten der Geschwindigkeit (Vorgabe 1/30 s; 0: keine)</translation>
+    </message>
+    <message>
+        <source>Shortest gesture in frames (default 3)</source>
+        <translation>Kürzeste Geste in Bildern (Vorgabe 3)</translation>
+    </message>
+    <message>
+        <source>MAP weight of the background means (default 10)</source>
+        <translation>MAP-Gewicht der Hintergrund-Mittelwerte (Vorgabe 10)</translation>
+    </message>
+    <message>
+        <source>Baum-Welch re-estimations at most (default 20)</source>
+        <translation>Höchstens so viele Baum-Welch-Neuschätzungen (Vorgabe 20)</translation>
+    </message>
+    <message>
+        <source>The discovery run (default: the newest)</source>
+        <translation>Der Entdeckungslauf (Vorgabe: der neueste)</translation>
+    </message>
+    <message>
+        <source>&apos;graph&apos; (kNN graph + METIS, default) or &apos;kmeans&apos; (k-means++)</source>
+        <translation>»graph« (kNN-Graph + METIS, Vorgabe) oder »kmeans« (k-means++)</translation>
+    </message>
+    <message>
+        <source>Cut the tracked utterances into visual gestures</source>
+        <translation>Die verfolgten Äußerungen in visuelle Gesten schneiden</translation>
+    </message>
+    <message>
+        <source>Cuts every utterance&apos;s track of the newest appearance model into gestures at the minima of the smoothed speed |dc/dt| (§4.2), with flagged frames interpolated and never cut at, and stores them as a new discovery run. Prints the number of gestures, their mean length in frames and the share spanning two or more phones.</source>
+        <translation>Schneidet die Spur jeder Äußerung mit dem neuesten Erscheinungsmodell an den Minima der geglätteten Geschwindigkeit |dc/dt| in Gesten (§4.2), markierte Bilder interpoliert und nie als Schnitt, und speichert sie als neuen Entdeckungslauf. Gibt die Zahl der Gesten, ihre mittlere Länge in Bildern und den Anteil aus, der zwei oder mehr Laute überspannt.</translation>
+    </message>
+    <message>
+        <source>Train the gesture background HMM and compute each gesture&apos;s super-feature</source>
+        <translation>Das Hintergrund-HMM der Gesten trainieren und das Super-Merkmal jeder Geste berechnen</translation>
+    </message>
+    <message>
+        <source>Trains the 3-state left-to-right background HMM on [c, dc, ddc] of every gesture of a discovery run by Baum-Welch, MAP-adapts its means to each gesture and stores the adapted means minus the background means (180-D for a 20-D c) with the run, and the HMM as a model (§4.3).</source>
+        <translation>Trainiert das Links-rechts-Hintergrund-HMM mit 3 Zuständen auf [c, dc, ddc] jeder Geste eines Entdeckungslaufs mit Baum-Welch, passt seine Mittelwerte per MAP an jede Geste an und speichert die angepassten Mittelwerte minus die Hintergrund-Mittelwerte (180-D bei 20-D c) beim Lauf, und das HMM als Modell (§4.3).</translation>
+    </message>
+    <message>
+        <source>Cluster the super-features into dynamic visemes, or sweep k and find the knee</source>
+        <translation>Die Super-Merkmale zu dynamischen Visemen gruppieren, oder k durchlaufen und das Knie finden</translation>
+    </message>
+    <message>
+        <source>With --k, partitions the kNN similarity graph of the run&apos;s super-features into K visemes with METIS (or k-means++), prints Dm, Dn and phone-context purity, and stores the viseme model as the project&apos;s new current version. With --sweep (the paper: 40:600:5), measures Dm and Dn for every k of the range and prints the knee (Kneedle) (§4.4).</source>
+        <translation>Mit --k wird der kNN-Ähnlichkeitsgraph der Super-Merkmale des Laufs mit METIS (oder k-means++) in K Viseme zerlegt, Dm, Dn und die Lautkontext-Reinheit ausgegeben und das Visemmodell als neue aktuelle Version des Projekts gespeichert. Mit --sweep (im Artikel: 40:600:5) werden Dm und Dn für jedes k des Bereichs gemessen und das Knie (Kneedle) ausgegeben (§4.4).</translation>
+    </message>
+    <message>
+        <source>Number of visemes</source>
+        <translation>Zahl der Viseme</translation>
+    </message>
+    <message>
+        <source>Sweep k over this range</source>
+        <translation>k über diesen Bereich durchlaufen</translation>
+    </message>
+    <message>
+        <source>With --sweep: print k, Dm and Dn per k, tab-separated</source>
+        <translation>Mit --sweep: k, Dm und Dn je k ausgeben, durch Tabulatoren getrennt</translation>
+    </message>
+    <message>
+        <source>The sweep&apos;s range (default 40:600:5, ended below the gesture count)</source>
+        <translation>Der Bereich des Durchlaufs (Vorgabe 40:600:5, endet unter der Zahl der Gesten)</translation>
+    </message>
+    <message>
+        <source>Segment, compute super-features, sweep k and cluster at the knee, in one go</source>
+        <translation>Segmentieren, Super-Merkmale berechnen, k durchlaufen und am Knie gruppieren, in einem Zug</translation>
+    </message>
+    <message>
+        <source>Runs segment, superfeatures, cluster --sweep and cluster --k at the knee on a tracked project, with the defaults of each, and prints each step&apos;s report.</source>
+        <translation>Führt segment, superfeatures, cluster --sweep und cluster --k am Knie auf einem verfolgten Projekt aus, jeweils mit den Vorgaben, und gibt den Bericht jedes Schritts aus.</translation>
+    </message>
 </context>
 <context>
     <name>main</name>
