@@ -2000,6 +2000,18 @@ residuum</translation>
         <source>Runs segment, superfeatures, cluster --sweep and cluster --k at the knee on a tracked project, with the defaults of each, and prints each step&apos;s report.</source>
         <translation>Führt segment, superfeatures, cluster --sweep und cluster --k am Knie auf einem verfolgten Projekt aus, jeweils mit den Vorgaben, und gibt den Bericht jedes Schritts aus.</translation>
     </message>
+    <message>
+        <source>Wrote the knee plot to %1</source>
+        <translation>Knie-Diagramm nach %1 geschrieben</translation>
+    </message>
+    <message>
+        <source>With a sweep: write the knee plot (Dm, Dn against k) as PNG</source>
+        <translation>Mit Durchlauf: das Knie-Diagramm (Dm, Dn über k) als PNG schreiben</translation>
+    </message>
+    <message>
+        <source>With a sweep: write the knee plot as SVG</source>
+        <translation>Mit Durchlauf: das Knie-Diagramm als SVG schreiben</translation>
+    </message>
 </context>
 <context>
     <name>main</name>

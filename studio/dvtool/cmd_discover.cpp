@@ -8,6 +8,10 @@
 #include "dv/plugin/qtconvert.h"
 #include "dv/store/project.h"
 
+#include <QFile>
+#include <QImage>
+#include <QPainter>
+#include <QPainterPath>
 #include <QRegularExpression>
 
 namespace dvtool {
@@ -128,6 +132,120 @@ void printSweepTable(Invocation &inv, const dv::visemes::SweepResult &r)
         inv.out() << p.k << '\t' << p.dm << '\t' << p.dn << '\t' << p.dmScaled << '\t' << p.dnScaled << '\n';
 }
 
+// Figure 5: Dm and Dn (scaled to 0..1) against k, the knee marked. The geometry is shared
+// by both formats: a 640 x 400 canvas, the plot inside 60 px margins.
+struct PlotGeometry
+{
+    static constexpr int kWidth = 640, kHeight = 400, kLeft = 60, kRight = 20, kTop = 30, kBottom = 50;
+    double kMin = 0, kMax = 1;
+    double x(double k) const { return kLeft + (k - kMin) / std::max(1e-9, kMax - kMin) * (kWidth - kLeft - kRight); }
+    double y(double v) const { return kTop + (1.0 - v) * (kHeight - kTop - kBottom); }
+};
+
+PlotGeometry plotGeometry(const dv::visemes::SweepResult &r)
+{
+    PlotGeometry g;
+    g.kMin = r.points.front().k;
+    g.kMax = r.points.back().k;
+    return g;
+}
+
+// SVG, written by hand (no Qt SVG module needed): axes, ticks with labels, both curves, the knee.
+QString sweepSvg(const dv::visemes::SweepResult &r)
+{
+    const PlotGeometry g = plotGeometry(r);
+    QString s;
+    QTextStream o(&s);
+    o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << g.kWidth << "\" height=\"" << g.kHeight
+      << "\" font-family=\"sans-serif\" font-size=\"12\">\n"
+      << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+    const double x0 = g.x(g.kMin), x1 = g.x(g.kMax), y0 = g.y(0), y1 = g.y(1);
+    o << "<path d=\"M" << x0 << ' ' << y1 << " L" << x0 << ' ' << y0 << " L" << x1 << ' ' << y0
+      << "\" stroke=\"black\" fill=\"none\"/>\n";
+    for (int i = 0; i <= 4; ++i) {
+        const double v = i / 4.0;
+        o << "<text x=\"" << x0 - 8 << "\" y=\"" << g.y(v) + 4 << "\" text-anchor=\"end\">" << v << "</text>\n";
+        const double k = g.kMin + (g.kMax - g.kMin) * i / 4.0;
+        o << "<text x=\"" << g.x(k) << "\" y=\"" << y0 + 18 << "\" text-anchor=\"middle\">" << qRound(k)
+          << "</text>\n";
+    }
+    o << "<text x=\"" << (x0 + x1) / 2 << "\" y=\"" << g.kHeight - 10
+      << "\" text-anchor=\"middle\">number of visemes k</text>\n";
+    const auto curve = [&](double dv::visemes::SweepPoint::*v, const char *colour, const char *name, int row) {
+        o << "<polyline fill=\"none\" stroke=\"" << colour << "\" stroke-width=\"2\" points=\"";
+        for (const dv::visemes::SweepPoint &p : r.points)
+            o << g.x(p.k) << ',' << g.y(p.*v) << ' ';
+        o << "\"/>\n<text x=\"" << x1 - 120 << "\" y=\"" << g.kTop + 14 * row << "\" fill=\"" << colour << "\">"
+          << name << "</text>\n";
+    };
+    curve(&dv::visemes::SweepPoint::dmScaled, "#1f77b4", "Dm (own median)", 1);
+    curve(&dv::visemes::SweepPoint::dnScaled, "#d62728", "Dn (nearest other)", 2);
+    o << "<line x1=\"" << g.x(r.kneeK) << "\" y1=\"" << y1 << "\" x2=\"" << g.x(r.kneeK) << "\" y2=\"" << y0
+      << "\" stroke=\"gray\" stroke-dasharray=\"4 3\"/>\n"
+      << "<text x=\"" << g.x(r.kneeK) + 4 << "\" y=\"" << y1 + 12 << "\">knee k = " << r.kneeK << "</text>\n</svg>\n";
+    return s;
+}
+
+// PNG: the same plot without text (dvtool has no GUI application, so no fonts); the SVG
+// has the labels.
+QImage sweepPng(const dv::visemes::SweepResult &r)
+{
+    const PlotGeometry g = plotGeometry(r);
+    QImage img(g.kWidth, g.kHeight, QImage::Format_RGB32);
+    img.fill(Qt::white);
+    QPainter p(&img);
+    p.setRenderHint(QPainter::Antialiasing);
+    p.setPen(QPen(Qt::black, 1));
+    p.drawLine(QPointF(g.x(g.kMin), g.y(1)), QPointF(g.x(g.kMin), g.y(0)));
+    p.drawLine(QPointF(g.x(g.kMin), g.y(0)), QPointF(g.x(g.kMax), g.y(0)));
+    for (int i = 0; i <= 4; ++i) {
+        p.drawLine(QPointF(g.x(g.kMin) - 5, g.y(i / 4.0)), QPointF(g.x(g.kMin), g.y(i / 4.0)));
+        const double k = g.kMin + (g.kMax - g.kMin) * i / 4.0;
+        p.drawLine(QPointF(g.x(k), g.y(0)), QPointF(g.x(k), g.y(0) + 5));
+    }
+    const auto curve = [&](double dv::visemes::SweepPoint::*v, QColor colour) {
+        QPainterPath path;
+        for (std::size_t i = 0; i < r.points.size(); ++i) {
+            const QPointF pt(g.x(r.points[i].k), g.y(r.points[i].*v));
+            if (i == 0)
+                path.moveTo(pt);
+            else
+                path.lineTo(pt);
+        }
+        p.setPen(QPen(colour, 2));
+        p.drawPath(path);
+    };
+    curve(&dv::visemes::SweepPoint::dmScaled, QColor(0x1f, 0x77, 0xb4));
+    curve(&dv::visemes::SweepPoint::dnScaled, QColor(0xd6, 0x27, 0x28));
+    p.setPen(QPen(Qt::gray, 1, Qt::DashLine));
+    p.drawLine(QPointF(g.x(r.kneeK), g.y(1)), QPointF(g.x(r.kneeK), g.y(0)));
+    p.end();
+    return img;
+}
+
+// Writes --png and --svg when given; false (and a message) when a file cannot be written.
+bool writePlots(Invocation &inv, const dv::visemes::SweepResult &r)
+{
+    if (inv.isSet(QStringLiteral("png"))) {
+        const QString file = inv.value(QStringLiteral("png"));
+        if (!sweepPng(r).save(file, "PNG")) {
+            inv.fail(Tr::tr("%1: cannot be written").arg(file));
+            return false;
+        }
+        inv.out() << Tr::tr("Wrote the knee plot to %1").arg(file) << Qt::endl;
+    }
+    if (inv.isSet(QStringLiteral("svg"))) {
+        const QString file = inv.value(QStringLiteral("svg"));
+        QFile f(file);
+        if (!f.open(QIODevice::WriteOnly | QIODevice::Truncate) || f.write(sweepSvg(r).toUtf8()) < 0) {
+            inv.fail(Tr::tr("%1: cannot be written").arg(file));
+            return false;
+        }
+        inv.out() << Tr::tr("Wrote the knee plot to %1").arg(file) << Qt::endl;
+    }
+    return true;
+}
+
 template<typename F>
 int guarded(Invocation &inv, F &&f)
 {
@@ -205,6 +323,8 @@ int runCluster(Invocation &inv)
                 printSweepTable(inv, s.sweep);
             inv.out() << Tr::tr("Sweep: %1").arg(dv::toQString(s.briefReport())) << Qt::endl;
             inv.out() << Tr::tr("Knee: k = %1").arg(s.sweep.kneeK) << Qt::endl;
+            if (!writePlots(inv, s.sweep))
+                return int(Failure);
         } else {
             dv::pipeline::ClusterProjectOptions co;
             co.method = method;
@@ -252,6 +372,8 @@ int runDiscover(Invocation &inv)
         inv.endProgress();
         inv.out() << Tr::tr("Sweep: %1").arg(dv::toQString(w.briefReport())) << Qt::endl;
         inv.out() << Tr::tr("Knee: k = %1").arg(w.sweep.kneeK) << Qt::endl;
+        if (!writePlots(inv, w.sweep))
+            return int(Failure);
         dv::pipeline::ClusterProjectOptions co;
         co.method = so.method;
         co.run = s.run;
@@ -281,6 +403,17 @@ QList<Option> superFeatureOptionList()
 Option runOptionHelp()
 {
     return {QStringLiteral("run"), QChar(), QStringLiteral("N"), Tr::tr("The discovery run (default: the newest)")};
+}
+
+Option pngOptionHelp()
+{
+    return {QStringLiteral("png"), QChar(), QStringLiteral("FILE"),
+            Tr::tr("With a sweep: write the knee plot (Dm, Dn against k) as PNG")};
+}
+
+Option svgOptionHelp()
+{
+    return {QStringLiteral("svg"), QChar(), QStringLiteral("FILE"), Tr::tr("With a sweep: write the knee plot as SVG")};
 }
 
 Option methodOptionHelp()
@@ -325,13 +458,15 @@ void registerDiscoverCommands(Cli &cli)
              {{QStringLiteral("k"), QChar(), QStringLiteral("K"), Tr::tr("Number of visemes")},
               {QStringLiteral("sweep"), QChar(), QStringLiteral("FIRST:LAST:STEP"), Tr::tr("Sweep k over this range")},
               {QStringLiteral("table"), QChar(), {}, Tr::tr("With --sweep: print k, Dm and Dn per k, tab-separated")},
+              pngOptionHelp(),
+              svgOptionHelp(),
               methodOptionHelp(),
               runOptionHelp()},
              1,
              1,
              runCluster});
     QList<Option> dOptions = segmentOptionList();
-    dOptions << superFeatureOptionList() << methodOptionHelp()
+    dOptions << superFeatureOptionList() << methodOptionHelp() << pngOptionHelp() << svgOptionHelp()
              << Option{QStringLiteral("sweep"), QChar(), QStringLiteral("FIRST:LAST:STEP"),
                        Tr::tr("The sweep's range (default 40:600:5, ended below the gesture count)")};
     cli.add({QStringLiteral("discover"),

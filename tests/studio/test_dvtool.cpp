@@ -392,8 +392,10 @@ void test_Dvtool::discoveryOnTrackedSample(const QString &project)
         QCOMPARE(visemes.current()->gestureRun, 1);
         QCOMPARE(qint64(visemes.load(visemes.current()->id).gestureCount()), s.gestures);
     }
+    const QString png = QFileInfo(project).absolutePath() + QStringLiteral("/knee.png");
+    const QString svg = QFileInfo(project).absolutePath() + QStringLiteral("/knee.svg");
     r = dvtool({QStringLiteral("cluster"), project, QStringLiteral("--sweep"), QStringLiteral("4:40:4"),
-                QStringLiteral("--table")});
+                QStringLiteral("--table"), QStringLiteral("--png"), png, QStringLiteral("--svg"), svg});
     QVERIFY2(r.code == 0, qPrintable(r.err));
     m = QRegularExpression(QStringLiteral("Knee: k = (\\d+)")).match(r.out);
     QVERIFY2(m.hasMatch(), qPrintable(r.out));
@@ -402,6 +404,14 @@ void test_Dvtool::discoveryOnTrackedSample(const QString &project)
     QVERIFY2(r.out.contains(QStringLiteral("sweep over 10 values of k (4..40) on %1 x %2").arg(s.gestures).arg(s.dim)),
              qPrintable(r.out));
     QVERIFY2(r.out.startsWith(QStringLiteral("k\tDm\tDn")), qPrintable(r.out));
+    // The knee plot: figure 5's Dm and Dn with the knee marked.
+    const QImage plot(png);
+    QCOMPARE(plot.size(), QSize(640, 400));
+    QFile svgFile(svg);
+    QVERIFY(svgFile.open(QIODevice::ReadOnly));
+    const QString svgText = QString::fromUtf8(svgFile.readAll());
+    QVERIFY2(svgText.contains(QStringLiteral("knee k = %1</text>").arg(knee)), qPrintable(svgText));
+    QCOMPARE(svgText.count(QStringLiteral("<polyline")), 2);
     r = dvtool({QStringLiteral("cluster"), project, QStringLiteral("--sweep"), QStringLiteral("40:6000:5")});
     QCOMPARE(r.code, 1);
     QVERIFY2(r.err.contains(QStringLiteral("k up to 6000 needs more than %1 gestures").arg(s.gestures)), qPrintable(r.err));
