@@ -2012,6 +2012,34 @@ residuum</translation>
         <source>With a sweep: write the knee plot as SVG</source>
         <translation>Mit Durchlauf: das Knie-Diagramm als SVG schreiben</translation>
     </message>
+    <message>
+        <source>Viseme model version %1 is now the current one</source>
+        <translation>Visemmodell-Version %1 ist jetzt die aktuelle</translation>
+    </message>
+    <message>
+        <source>The project has no viseme model yet; make one with &apos;dvtool cluster --k K&apos; or &apos;dvtool discover&apos;</source>
+        <translation>Das Projekt hat noch kein Visemmodell; eines mit »dvtool cluster --k K« oder »dvtool discover« erstellen</translation>
+    </message>
+    <message>
+        <source>version %1: %2 visemes by %3 from discovery run %4 (%5); %6</source>
+        <translation>Version %1: %2 Viseme durch %3 aus Entdeckungslauf %4 (%5); %6</translation>
+    </message>
+    <message>
+        <source>List the viseme model versions, show the current one, or choose another</source>
+        <translation>Die Versionen des Visemmodells auflisten, die aktuelle zeigen oder eine andere wählen</translation>
+    </message>
+    <message>
+        <source>Lists every stored viseme model version (the current one marked with *). With --json, also the current model: per viseme its members, duration, median gesture and phone strings. With --current N, makes version N the current one.</source>
+        <translation>Listet jede gespeicherte Version des Visemmodells (die aktuelle mit * markiert). Mit --json auch das aktuelle Modell: je Visem seine Mitglieder, Dauer, Mediangeste und Lautfolgen. Mit --current N wird Version N die aktuelle.</translation>
+    </message>
+    <message>
+        <source>Print JSON</source>
+        <translation>Als JSON ausgeben</translation>
+    </message>
+    <message>
+        <source>Make version N the current one</source>
+        <translation>Version N zur aktuellen machen</translation>
+    </message>
 </context>
 <context>
     <name>main</name>

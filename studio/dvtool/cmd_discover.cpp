@@ -7,9 +7,13 @@
 #include "dv/pipeline/discovery.h"
 #include "dv/plugin/qtconvert.h"
 #include "dv/store/project.h"
+#include "dv/visemes/visemestore.h"
 
 #include <QFile>
 #include <QImage>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QPainter>
 #include <QPainterPath>
 #include <QRegularExpression>
@@ -384,6 +388,97 @@ int runDiscover(Invocation &inv)
     });
 }
 
+QJsonObject visemeModelJson(const dv::visemes::VisemeModel &m)
+{
+    QJsonArray visemes;
+    for (int v = 0; v < m.visemeCount(); ++v) {
+        const dv::visemes::Viseme &x = m.viseme(v);
+        QJsonObject o{{QStringLiteral("index"), v},
+                      {QStringLiteral("members"), qint64(x.members.size())},
+                      {QStringLiteral("meanFrames"), x.meanFrames},
+                      {QStringLiteral("medianFrames"), qint64(x.medianFrames)}};
+        if (x.medoid >= 0) {
+            const dv::visemes::GestureInfo &g = m.gesture(std::size_t(x.medoid));
+            o.insert(QStringLiteral("medianGesture"),
+                     QJsonObject{{QStringLiteral("utterance"), dv::toQString(g.utterance)},
+                                 {QStringLiteral("firstFrame"), qint64(g.firstFrame)},
+                                 {QStringLiteral("endFrame"), qint64(g.endFrame)}});
+        }
+        QJsonArray strings;
+        for (const dv::visemes::PhoneStringCount &p : x.phoneStrings) {
+            QStringList phones;
+            for (const std::string &ph : p.phones)
+                phones << dv::toQString(ph);
+            strings.append(QJsonObject{{QStringLiteral("phones"), phones.join(QLatin1Char(' '))},
+                                       {QStringLiteral("count"), qint64(p.count)}});
+        }
+        o.insert(QStringLiteral("phoneStrings"), strings);
+        visemes.append(o);
+    }
+    return {{QStringLiteral("gestures"), qint64(m.gestureCount())},
+            {QStringLiteral("bigrams"), qint64(m.bigramTotal())},
+            {QStringLiteral("visemes"), visemes}};
+}
+
+int runVisemes(Invocation &inv)
+{
+    int code = 0;
+    int choose = 0;
+    if (!wholeNumber(inv, QStringLiteral("current"), 1, &choose, &code))
+        return code;
+    auto project = openProject(inv, choose ? dv::OpenMode::ReadWrite : dv::OpenMode::ReadOnly, &code);
+    if (!project)
+        return code;
+    return guarded(inv, [&] {
+        dv::VisemeStore store(*project);
+        if (choose) {
+            store.setCurrent(choose);
+            inv.out() << Tr::tr("Viseme model version %1 is now the current one").arg(choose) << Qt::endl;
+            return int(Success);
+        }
+        const auto versions = store.versions();
+        if (inv.isSet(QStringLiteral("json"))) {
+            QJsonArray list;
+            QJsonObject current;
+            for (const dv::StoredVisemeVersion &v : versions) {
+                list.append(QJsonObject{{QStringLiteral("id"), qint64(v.id)},
+                                        {QStringLiteral("current"), v.current},
+                                        {QStringLiteral("visemes"), v.visemes},
+                                        {QStringLiteral("method"), dv::toQString(v.method)},
+                                        {QStringLiteral("gestureRun"), qint64(v.gestureRun)},
+                                        {QStringLiteral("trackModel"), qint64(v.trackModel)},
+                                        {QStringLiteral("settings"), dv::toQString(v.settings)},
+                                        {QStringLiteral("created"), dv::toQString(v.created)}});
+                if (v.current) {
+                    current = visemeModelJson(store.load(v.id));
+                    current.insert(QStringLiteral("id"), qint64(v.id));
+                }
+            }
+            QJsonObject o{{QStringLiteral("versions"), list}};
+            if (!current.isEmpty())
+                o.insert(QStringLiteral("current"), current);
+            inv.out() << QString::fromUtf8(QJsonDocument(o).toJson(QJsonDocument::Indented));
+            return int(Success);
+        }
+        if (versions.empty()) {
+            inv.out() << Tr::tr("The project has no viseme model yet; make one with 'dvtool cluster --k K' or "
+                                "'dvtool discover'")
+                      << Qt::endl;
+            return int(Success);
+        }
+        for (const dv::StoredVisemeVersion &v : versions)
+            inv.out() << (v.current ? QStringLiteral("* ") : QStringLiteral("  "))
+                      << Tr::tr("version %1: %2 visemes by %3 from discovery run %4 (%5); %6")
+                             .arg(v.id)
+                             .arg(v.visemes)
+                             .arg(dv::toQString(v.method))
+                             .arg(v.gestureRun)
+                             .arg(dv::toQString(v.created), dv::toQString(v.summary))
+                      << '\n';
+        return int(Success);
+    });
+}
+
 QList<Option> segmentOptionList()
 {
     return {{QStringLiteral("cut-at"), QChar(), QStringLiteral("WHERE"),
@@ -465,6 +560,17 @@ void registerDiscoverCommands(Cli &cli)
              1,
              1,
              runCluster});
+    cli.add({QStringLiteral("visemes"),
+             Tr::tr("List the viseme model versions, show the current one, or choose another"),
+             QStringLiteral("PROJECT"),
+             Tr::tr("Lists every stored viseme model version (the current one marked with *). With --json, also the "
+                    "current model: per viseme its members, duration, median gesture and phone strings. With "
+                    "--current N, makes version N the current one."),
+             {{QStringLiteral("json"), QChar(), {}, Tr::tr("Print JSON")},
+              {QStringLiteral("current"), QChar(), QStringLiteral("N"), Tr::tr("Make version N the current one")}},
+             1,
+             1,
+             runVisemes});
     QList<Option> dOptions = segmentOptionList();
     dOptions << superFeatureOptionList() << methodOptionHelp() << pngOptionHelp() << svgOptionHelp()
              << Option{QStringLiteral("sweep"), QChar(), QStringLiteral("FIRST:LAST:STEP"),

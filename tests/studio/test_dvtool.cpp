@@ -89,7 +89,7 @@ void test_Dvtool::everyCommandHasHelp_data()
 {
     QTest::addColumn<QString>("command");
     for (const char *cmd : {"new", "import", "info", "labels", "formats", "plugins", "segment", "superfeatures", "cluster",
-                            "discover"})
+                            "discover", "visemes"})
         QTest::newRow(cmd) << QString::fromLatin1(cmd);
 }
 
@@ -430,11 +430,35 @@ void test_Dvtool::discoveryOnTrackedSample(const QString &project)
     m = QRegularExpression(QStringLiteral("Knee: k = (\\d+)")).match(r.out);
     QVERIFY2(m.hasMatch(), qPrintable(r.out));
     QVERIFY2(r.out.contains(QStringLiteral("in %1 visemes by metis-kway").arg(m.captured(1))), qPrintable(r.out));
-    auto p = dv::Project::open(project.toStdString(), dv::OpenMode::ReadOnly);
-    const dv::VisemeStore visemes(*p);
-    QCOMPARE(int(visemes.versions().size()), 2);
-    QCOMPARE(visemes.current()->gestureRun, 2);
-    QCOMPARE(visemes.current()->visemes, m.captured(1).toInt());
+    {
+        auto p = dv::Project::open(project.toStdString(), dv::OpenMode::ReadOnly);
+        const dv::VisemeStore visemes(*p);
+        QCOMPARE(int(visemes.versions().size()), 2);
+        QCOMPARE(visemes.current()->gestureRun, 2);
+        QCOMPARE(visemes.current()->visemes, m.captured(1).toInt());
+    }
+
+    // The versions, the current model as JSON, and choosing another.
+    r = dvtool({QStringLiteral("visemes"), project, QStringLiteral("--json")});
+    QVERIFY2(r.code == 0, qPrintable(r.err));
+    const QJsonObject v = QJsonDocument::fromJson(r.out.toUtf8()).object();
+    QCOMPARE(v.value(QStringLiteral("versions")).toArray().size(), 2);
+    const QJsonObject current = v.value(QStringLiteral("current")).toObject();
+    QCOMPARE(current.value(QStringLiteral("id")).toInt(), 2);
+    QCOMPARE(current.value(QStringLiteral("visemes")).toArray().size(), m.captured(1).toInt());
+    qint64 members = 0;
+    for (const QJsonValue &x : current.value(QStringLiteral("visemes")).toArray())
+        members += x.toObject().value(QStringLiteral("members")).toInteger();
+    QCOMPARE(members, s.gestures);
+    QCOMPARE(qint64(current.value(QStringLiteral("gestures")).toInteger()), s.gestures);
+    r = dvtool({QStringLiteral("visemes"), project, QStringLiteral("--current"), QStringLiteral("1")});
+    QVERIFY2(r.code == 0, qPrintable(r.err));
+    r = dvtool({QStringLiteral("visemes"), project});
+    QVERIFY2(r.out.contains(QStringLiteral("* version 1: 8 visemes by metis-kway from discovery run 1")), qPrintable(r.out));
+    QVERIFY2(r.out.contains(QStringLiteral("\n  version 2: ")), qPrintable(r.out));
+    r = dvtool({QStringLiteral("visemes"), project, QStringLiteral("--current"), QStringLiteral("9")});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains(QStringLiteral("there is no viseme model version 9")), qPrintable(r.err));
 }
 
 QTEST_GUILESS_MAIN(test_Dvtool)
