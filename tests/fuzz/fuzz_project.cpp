@@ -6,10 +6,12 @@
 
 #include "dv/aam/landmarkstore.h"
 #include "dv/aam/trackstore.h"
+#include "dv/gestures/gesturestore.h"
 #include "dv/pipeline/projectreport.h"
 #include "dv/store/corpusstore.h"
 #include "dv/store/modelstore.h"
 #include "dv/store/project.h"
+#include "dv/visemes/visemestore.h"
 #include "fuzzutil.h"
 
 #include <cstdio>
@@ -81,6 +83,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
             for (const dv::StoredModel &m : models)
                 dvfuzz::refusalIsFine([&] { (void)trackStore.track(u.id, m.id); });
         }
+        const dv::GestureStore gestureStore(*project);
+        for (const dv::StoredGestureRun &r : gestureStore.runs()) {
+            dvfuzz::refusalIsFine([&] { (void)gestureStore.allGestures(r.id); });
+            dvfuzz::refusalIsFine([&] { (void)gestureStore.superFeatures(r.id); });
+        }
+        const dv::VisemeStore visemeStore(*project);
+        for (const dv::StoredVisemeVersion &v : visemeStore.versions())
+            dvfuzz::refusalIsFine([&] { (void)visemeStore.load(v.id).briefReport(); });
     });
     removeScratch(file);
     return 0;

@@ -6,6 +6,7 @@
 // after a format changes and commit what changed.
 
 #include "dv/aam/aammodel.h"
+#include "dv/gestures/gesturestore.h"
 #include "dv/gestures/hmm.h"
 #include "dv/aam/landmarkstore.h"
 #include "dv/aam/trackstore.h"
@@ -19,6 +20,7 @@
 #include "dv/store/corpusstore.h"
 #include "dv/store/modelstore.h"
 #include "dv/store/project.h"
+#include "dv/visemes/visemestore.h"
 
 #include <sqlite3.h>
 
@@ -148,6 +150,14 @@ void projectSeed(const dv::aam::AamModel &model, const std::vector<dv::aam::Trai
         for (int f = 0; f < 3; ++f)
             track.push_back({f, frames[std::size_t(f)].shape, {0.5, -0.25, 0.125}, 1.5, f == 2, false, f == 0});
         dv::TrackStore(*project).setTrack(id, mid, track);
+        // A discovery run: two gestures with 2-D super-features, and a viseme model of them.
+        dv::GestureStore gestures(*project);
+        const std::int64_t run = gestures.addRun(mid, "seed");
+        gestures.setGestures(run, id, {{0, 2, false}, {2, 5, true}});
+        const std::int64_t ubm = dv::ModelStore(*project).addModel({0, "ubm", "hmm", "", "", "", ""}, "DVHMM placeholder");
+        gestures.setSuperFeatures(run, ubm, {{id, 0}, {id, 1}}, {0.5, -1.0, 2.0, 0.25}, 2);
+        const dv::visemes::VisemeModel vm({{"mary", 0, 2, {"m", "eh"}}, {"mary", 2, 5, {"r", "iy"}}}, {0, 1}, {0, 1});
+        dv::VisemeStore(*project).addVersion({0, run, mid, 2, "metis-kway", "seed", vm.briefReport(), true, ""}, vm);
         project->setSetting("fuzz", "seed");
     }
     put("project", "small.dvproj", readAll(tmp));
@@ -165,6 +175,8 @@ void projectSeed(const dv::aam::AamModel &model, const std::vector<dv::aam::Trai
         {"blobs-odd", "UPDATE landmarks SET points = x'0102030405'; UPDATE tracks SET params = x'01', points = x''"},
         {"types-swapped", "UPDATE utterances SET name = x'00ff', fps_num = 'abc', duration = 'x'; UPDATE tiers SET name = x'c3'"},
         {"orphans", "UPDATE tiers SET utterance_id = 99; UPDATE landmarks SET frame = -frame - 1"},
+        {"gestures-odd", "UPDATE gestures SET end_frame = start_frame - 1, has_flagged = 7, super_feature = x'010203'"},
+        {"visemes-truncated", "UPDATE viseme_models SET data = substr(data, 1, 30); UPDATE gestures SET idx = idx + 5"},
     };
     for (const auto &[name, sql] : damaged) {
         fs::copy_file(tmp, tmp.string() + ".d", fs::copy_options::overwrite_existing);
