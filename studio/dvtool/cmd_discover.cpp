@@ -39,8 +39,10 @@ bool wholeNumber(Invocation &inv, const QString &option, int minimum, int *value
     bool ok = false;
     const int v = inv.value(option).toInt(&ok);
     if (!ok || v < minimum) {
-        *code = inv.usageError(
-            Tr::tr("--%1 needs a whole number of at least %2, not '%3'").arg(option).arg(minimum).arg(inv.value(option)));
+        *code = inv.usageError(Tr::tr("--%1 needs a whole number of at least %2, not '%3'")
+                                   .arg(option)
+                                   .arg(minimum)
+                                   .arg(inv.value(option)));
         return false;
     }
     *value = v;
@@ -170,8 +172,7 @@ QString sweepSvg(const dv::visemes::SweepResult &r)
         const double v = i / 4.0;
         o << "<text x=\"" << x0 - 8 << "\" y=\"" << g.y(v) + 4 << "\" text-anchor=\"end\">" << v << "</text>\n";
         const double k = g.kMin + (g.kMax - g.kMin) * i / 4.0;
-        o << "<text x=\"" << g.x(k) << "\" y=\"" << y0 + 18 << "\" text-anchor=\"middle\">" << qRound(k)
-          << "</text>\n";
+        o << "<text x=\"" << g.x(k) << "\" y=\"" << y0 + 18 << "\" text-anchor=\"middle\">" << qRound(k) << "</text>\n";
     }
     o << "<text x=\"" << (x0 + x1) / 2 << "\" y=\"" << g.kHeight - 10
       << "\" text-anchor=\"middle\">number of visemes k</text>\n";
@@ -179,8 +180,8 @@ QString sweepSvg(const dv::visemes::SweepResult &r)
         o << "<polyline fill=\"none\" stroke=\"" << colour << "\" stroke-width=\"2\" points=\"";
         for (const dv::visemes::SweepPoint &p : r.points)
             o << g.x(p.k) << ',' << g.y(p.*v) << ' ';
-        o << "\"/>\n<text x=\"" << x1 - 120 << "\" y=\"" << g.kTop + 14 * row << "\" fill=\"" << colour << "\">"
-          << name << "</text>\n";
+        o << "\"/>\n<text x=\"" << x1 - 120 << "\" y=\"" << g.kTop + 14 * row << "\" fill=\"" << colour << "\">" << name
+          << "</text>\n";
     };
     curve(&dv::visemes::SweepPoint::dmScaled, "#1f77b4", "Dm (own median)", 1);
     curve(&dv::visemes::SweepPoint::dnScaled, "#d62728", "Dn (nearest other)", 2);
@@ -250,8 +251,7 @@ bool writePlots(Invocation &inv, const dv::visemes::SweepResult &r)
     return true;
 }
 
-template<typename F>
-int guarded(Invocation &inv, F &&f)
+template <typename F> int guarded(Invocation &inv, F &&f)
 {
     try {
         const int code = f();
@@ -348,9 +348,9 @@ int runDiscover(Invocation &inv)
     dv::gestures::SegmentOptions seg;
     dv::pipeline::SuperFeatureOptions sfo;
     dv::visemes::SweepOptions so;
-    if (!segmentOptions(inv, &seg, &code) || !superFeatureOptions(inv, &sfo, &code) ||
-        !methodOption(inv, &so.method, &code) ||
-        !sweepRange(inv, inv.value(QStringLiteral("sweep"), QStringLiteral("40:600:5")), &so, &code))
+    if (!segmentOptions(inv, &seg, &code) || !superFeatureOptions(inv, &sfo, &code)
+        || !methodOption(inv, &so.method, &code)
+        || !sweepRange(inv, inv.value(QStringLiteral("sweep"), QStringLiteral("40:600:5")), &so, &code))
         return code;
     auto project = openProject(inv, dv::OpenMode::ReadWrite, &code);
     if (!project)
@@ -367,9 +367,11 @@ int runDiscover(Invocation &inv)
         if (std::int64_t(so.last) >= f.gestures) {
             const int last = so.first + (int(f.gestures - 1) - so.first) / so.step * so.step;
             if (last < so.first + 2 * so.step)
-                throw dv::Error("the project has " + std::to_string(f.gestures) + " gestures, too few for a sweep from k = "
-                                + std::to_string(so.first) + "; give a smaller --sweep");
-            inv.out() << Tr::tr("The sweep ends at k = %1, below the %2 gestures").arg(last).arg(f.gestures) << Qt::endl;
+                throw dv::Error("the project has " + std::to_string(f.gestures)
+                                + " gestures, too few for a sweep from k = " + std::to_string(so.first)
+                                + "; give a smaller --sweep");
+            inv.out() << Tr::tr("The sweep ends at k = %1, below the %2 gestures").arg(last).arg(f.gestures)
+                      << Qt::endl;
             so.last = last;
         }
         const auto w = dv::pipeline::sweepProject(*project, so, s.run, inv.progress());
@@ -481,16 +483,18 @@ int runVisemes(Invocation &inv)
 
 QList<Option> segmentOptionList()
 {
-    return {{QStringLiteral("cut-at"), QChar(), QStringLiteral("WHERE"),
-             Tr::tr("'minima' of speed (default) or every 'extrema' (minima and maxima)")},
-            {QStringLiteral("smoothing"), QChar(), QStringLiteral("SECONDS"),
-             Tr::tr("Gaussian sigma smoothing the speed (default 1/30 s; 0: none)")},
-            {QStringLiteral("min-frames"), QChar(), QStringLiteral("N"), Tr::tr("Shortest gesture in frames (default 3)")}};
+    return {
+        {QStringLiteral("cut-at"), QChar(), QStringLiteral("WHERE"),
+         Tr::tr("'minima' of speed (default) or every 'extrema' (minima and maxima)")},
+        {QStringLiteral("smoothing"), QChar(), QStringLiteral("SECONDS"),
+         Tr::tr("Gaussian sigma smoothing the speed (default 1/30 s; 0: none)")},
+        {QStringLiteral("min-frames"), QChar(), QStringLiteral("N"), Tr::tr("Shortest gesture in frames (default 3)")}};
 }
 
 QList<Option> superFeatureOptionList()
 {
-    return {{QStringLiteral("tau"), QChar(), QStringLiteral("T"), Tr::tr("MAP weight of the background means (default 10)")},
+    return {{QStringLiteral("tau"), QChar(), QStringLiteral("T"),
+             Tr::tr("MAP weight of the background means (default 10)")},
             {QStringLiteral("iterations"), QChar(), QStringLiteral("N"),
              Tr::tr("Baum-Welch re-estimations at most (default 20)")}};
 }
@@ -521,17 +525,13 @@ Option methodOptionHelp()
 
 void registerDiscoverCommands(Cli &cli)
 {
-    cli.add({QStringLiteral("segment"),
-             Tr::tr("Cut the tracked utterances into visual gestures"),
+    cli.add({QStringLiteral("segment"), Tr::tr("Cut the tracked utterances into visual gestures"),
              QStringLiteral("PROJECT"),
              Tr::tr("Cuts every utterance's track of the newest appearance model into gestures at the minima of the "
                     "smoothed speed |dc/dt| (§4.2), with flagged frames interpolated and never cut at, and stores "
                     "them as a new discovery run. Prints the number of gestures, their mean length in frames and the "
                     "share spanning two or more phones."),
-             segmentOptionList(),
-             1,
-             1,
-             runSegment});
+             segmentOptionList(), 1, 1, runSegment});
     QList<Option> sfOptions = superFeatureOptionList();
     sfOptions << runOptionHelp();
     cli.add({QStringLiteral("superfeatures"),
@@ -540,15 +540,13 @@ void registerDiscoverCommands(Cli &cli)
              Tr::tr("Trains the 3-state left-to-right background HMM on [c, dc, ddc] of every gesture of a discovery "
                     "run by Baum-Welch, MAP-adapts its means to each gesture and stores the adapted means minus the "
                     "background means (180-D for a 20-D c) with the run, and the HMM as a model (§4.3)."),
-             sfOptions,
-             1,
-             1,
-             runSuperFeatures});
+             sfOptions, 1, 1, runSuperFeatures});
     cli.add({QStringLiteral("cluster"),
              Tr::tr("Cluster the super-features into dynamic visemes, or sweep k and find the knee"),
              QStringLiteral("PROJECT (--k K | --sweep FIRST:LAST:STEP)"),
              Tr::tr("With --k, partitions the kNN similarity graph of the run's super-features into K visemes with "
-                    "METIS (or k-means++), prints Dm, Dn and phone-context purity, and stores the viseme model as the project's new current version. With --sweep (the paper: "
+                    "METIS (or k-means++), prints Dm, Dn and phone-context purity, and stores the viseme model as the "
+                    "project's new current version. With --sweep (the paper: "
                     "40:600:5), measures Dm and Dn for every k of the range and prints the knee (Kneedle) (§4.4)."),
              {{QStringLiteral("k"), QChar(), QStringLiteral("K"), Tr::tr("Number of visemes")},
               {QStringLiteral("sweep"), QChar(), QStringLiteral("FIRST:LAST:STEP"), Tr::tr("Sweep k over this range")},
@@ -580,10 +578,7 @@ void registerDiscoverCommands(Cli &cli)
              QStringLiteral("PROJECT"),
              Tr::tr("Runs segment, superfeatures, cluster --sweep and cluster --k at the knee on a tracked project, "
                     "with the defaults of each, and prints each step's report."),
-             dOptions,
-             1,
-             1,
-             runDiscover});
+             dOptions, 1, 1, runDiscover});
 }
 
 } // namespace dvtool

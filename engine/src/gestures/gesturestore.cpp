@@ -132,8 +132,8 @@ void GestureStore::setGestures(std::int64_t run, std::int64_t utterance, const s
         if (gs[i].start != expectedStart || gs[i].end <= gs[i].start)
             throw Error(mProject->path().string(), 0,
                         "gesture " + std::to_string(i) + " of utterance " + std::to_string(utterance)
-                            + " does not continue the gestures before it (frames " + std::to_string(gs[i].start)
-                            + ".." + std::to_string(gs[i].end) + ")");
+                            + " does not continue the gestures before it (frames " + std::to_string(gs[i].start) + ".."
+                            + std::to_string(gs[i].end) + ")");
         expectedStart = gs[i].end;
     }
     store::Database &db = mProject->database();
@@ -141,8 +141,9 @@ void GestureStore::setGestures(std::int64_t run, std::int64_t utterance, const s
     Statement del(db, "DELETE FROM gestures WHERE run_id = ?1 AND utterance_id = ?2");
     del.bind(1, run).bind(2, utterance);
     del.run();
-    Statement st(db, "INSERT INTO gestures(run_id, utterance_id, idx, start_frame, end_frame, has_flagged) "
-                     "VALUES (?1, ?2, ?3, ?4, ?5, ?6)");
+    Statement st(db,
+                 "INSERT INTO gestures(run_id, utterance_id, idx, start_frame, end_frame, has_flagged) "
+                 "VALUES (?1, ?2, ?3, ?4, ?5, ?6)");
     for (std::size_t i = 0; i < gs.size(); ++i) {
         st.bind(1, run).bind(2, utterance).bind(3, std::int64_t(i)).bind(4, gs[i].start).bind(5, gs[i].end);
         st.bind(6, gs[i].hasFlagged ? 1 : 0);
@@ -185,8 +186,9 @@ std::vector<gestures::Gesture> GestureStore::gestures(std::int64_t run, std::int
 {
     if (!mProject->hasModule(schema().name))
         return {};
-    Statement st(mProject->database(), "SELECT utterance_id, idx, start_frame, end_frame, has_flagged FROM gestures "
-                                       "WHERE run_id = ?1 AND utterance_id = ?2 ORDER BY idx");
+    Statement st(mProject->database(),
+                 "SELECT utterance_id, idx, start_frame, end_frame, has_flagged FROM gestures "
+                 "WHERE run_id = ?1 AND utterance_id = ?2 ORDER BY idx");
     st.bind(1, run).bind(2, utterance);
     auto all = readGestures(st, run, mProject->path().string());
     return all.empty() ? std::vector<gestures::Gesture>{} : std::move(all.begin()->second);
@@ -196,8 +198,9 @@ std::map<std::int64_t, std::vector<gestures::Gesture>> GestureStore::allGestures
 {
     if (!mProject->hasModule(schema().name))
         return {};
-    Statement st(mProject->database(), "SELECT utterance_id, idx, start_frame, end_frame, has_flagged FROM gestures "
-                                       "WHERE run_id = ?1 ORDER BY utterance_id, idx");
+    Statement st(mProject->database(),
+                 "SELECT utterance_id, idx, start_frame, end_frame, has_flagged FROM gestures "
+                 "WHERE run_id = ?1 ORDER BY utterance_id, idx");
     st.bind(1, run);
     return readGestures(st, run, mProject->path().string());
 }
@@ -254,8 +257,9 @@ std::optional<StoredSuperFeatures> GestureStore::superFeatures(std::int64_t run)
     StoredSuperFeatures out;
     out.ubmModel = *r->ubmModel;
     const std::string file = mProject->path().string();
-    Statement st(mProject->database(), "SELECT utterance_id, idx, super_feature FROM gestures WHERE run_id = ?1 "
-                                       "ORDER BY utterance_id, idx");
+    Statement st(mProject->database(),
+                 "SELECT utterance_id, idx, super_feature FROM gestures WHERE run_id = ?1 "
+                 "ORDER BY utterance_id, idx");
     st.bind(1, run);
     while (st.step()) {
         const GestureRef ref{st.integer(0), int(st.integer(1))};

@@ -231,10 +231,9 @@ SuperFeatureSummary superFeaturesForProject(Project &project, const SuperFeature
              << options.ubm.tolerance << "; MAP τ " << options.map.tau << "; delta window " << options.deltaWindow;
     // One transaction: the model and the features that depend on it together.
     store::Transaction t(project.database());
-    summary.ubmModel = ModelStore(project).addModel(
-        {0, "gesture background model (run " + std::to_string(run) + ")", "hmm", "", settings.str(),
-         summary.ubm.briefReport(), ""},
-        ubm.serialize());
+    summary.ubmModel = ModelStore(project).addModel({0, "gesture background model (run " + std::to_string(run) + ")",
+                                                     "hmm", "", settings.str(), summary.ubm.briefReport(), ""},
+                                                    ubm.serialize());
     store.setSuperFeatures(run, summary.ubmModel, refs, sf, summary.dim);
     t.commit();
     summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -50,8 +50,9 @@ std::int64_t VisemeStore::addVersion(const StoredVisemeVersion &v, const visemes
     const bool first = db.queryInteger("SELECT COUNT(*) FROM viseme_models WHERE is_current = 1") == 0;
     if (makeCurrent)
         db.exec("UPDATE viseme_models SET is_current = 0 WHERE is_current = 1");
-    Statement st(db, "INSERT INTO viseme_models(gesture_run, track_model_id, visemes, method, settings, summary, data, "
-                     "is_current) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)");
+    Statement st(db,
+                 "INSERT INTO viseme_models(gesture_run, track_model_id, visemes, method, settings, summary, data, "
+                 "is_current) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)");
     st.bind(1, v.gestureRun).bind(2, v.trackModel).bind(3, v.visemes).bind(4, v.method).bind(5, v.settings);
     st.bind(6, v.summary).bindBlob(7, data.data(), data.size()).bind(8, (makeCurrent || first) ? 1 : 0);
     st.run();
@@ -67,8 +68,8 @@ constexpr const char *kColumns = "SELECT id, gesture_run, track_model_id, viseme
 
 StoredVisemeVersion versionFrom(const Statement &st)
 {
-    return {st.integer(0), st.integer(1), st.integer(2), int(st.integer(3)), st.text(4), st.text(5), st.text(6),
-            st.integer(7) == 1, st.text(8)};
+    return {st.integer(0), st.integer(1), st.integer(2),      int(st.integer(3)), st.text(4),
+            st.text(5),    st.text(6),    st.integer(7) == 1, st.text(8)};
 }
 
 } // namespace

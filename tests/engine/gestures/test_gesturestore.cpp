@@ -88,12 +88,12 @@ TEST(GestureStore, RoundTripOfRunsGesturesAndSuperFeatures)
     ASSERT_TRUE(sf);
     EXPECT_EQ(sf->ubmModel, f.ubm);
     EXPECT_EQ(sf->dim, 2);
-    EXPECT_EQ(sf->gestures,
-              (std::vector<GestureRef>{{f.s1, 0}, {f.s1, 1}, {f.s1, 2}, {f.s2, 0}, {f.s2, 1}}));
+    EXPECT_EQ(sf->gestures, (std::vector<GestureRef>{{f.s1, 0}, {f.s1, 1}, {f.s1, 2}, {f.s2, 0}, {f.s2, 1}}));
     EXPECT_EQ(sf->values, (std::vector<double>{10, 10.5, 11, 11.5, 12, 12.5, 20, 20.5, 21, 21.5}));
     // A reference to a gesture the run does not have is refused, and nothing changes.
-    EXPECT_NE(messageOf([&] { store.setSuperFeatures(run, f.ubm, {{f.s1, 7}}, {1, 2}, 2); })
-                  .find("discovery run 1 has no gesture 7 of utterance 1"),
+    EXPECT_NE(messageOf([&] {
+                  store.setSuperFeatures(run, f.ubm, {{f.s1, 7}}, {1, 2}, 2);
+              }).find("discovery run 1 has no gesture 7 of utterance 1"),
               std::string::npos);
     EXPECT_EQ(store.superFeatures(run)->values, sf->values);
 
@@ -120,8 +120,9 @@ TEST(GestureStore, GesturesThatDoNotTileAreNotStored)
     Fixture f;
     GestureStore store(*f.project);
     const auto run = store.addRun(f.aam, "");
-    EXPECT_NE(messageOf([&] { store.setGestures(run, f.s1, {{0, 4, false}, {5, 7, false}}); })
-                  .find("gesture 1 of utterance 1 does not continue the gestures before it"),
+    EXPECT_NE(messageOf([&] {
+                  store.setGestures(run, f.s1, {{0, 4, false}, {5, 7, false}});
+              }).find("gesture 1 of utterance 1 does not continue the gestures before it"),
               std::string::npos);
     EXPECT_EQ(store.gestureCount(run), 0);
 }
@@ -150,8 +151,9 @@ TEST(GestureStore, DamagedRowsAreRefusedByName)
                   "from frame 4)");
     expectDamaged("UPDATE gestures SET has_flagged = 9 WHERE idx = 2",
                   "gesture 2 of utterance 1 (discovery run 1) is damaged (its flag is 9");
-    expectDamaged("DELETE FROM gestures WHERE idx = 1", "gesture 2 of utterance 1 (discovery run 1) is damaged "
-                                                        "(gesture 1 is missing)");
+    expectDamaged("DELETE FROM gestures WHERE idx = 1",
+                  "gesture 2 of utterance 1 (discovery run 1) is damaged "
+                  "(gesture 1 is missing)");
     EXPECT_NO_THROW(store.allGestures(run));
 
     const auto expectDamagedFeature = [&](const char *sql, const std::string &expected) {

@@ -24,10 +24,8 @@ namespace {
 
 VisemeModel smallModel(int shift)
 {
-    std::vector<GestureInfo> g{{"s1", 0, 4, {"sil", "b"}},
-                               {"s1", 4, 8, {"b", "aa"}},
-                               {"s1", 8, 11, {"aa"}},
-                               {"s2", 0, 5, {"sil", "b"}}};
+    std::vector<GestureInfo> g{
+        {"s1", 0, 4, {"sil", "b"}}, {"s1", 4, 8, {"b", "aa"}}, {"s1", 8, 11, {"aa"}}, {"s2", 0, 5, {"sil", "b"}}};
     std::vector<std::int32_t> labels{0, 1, 1, 0};
     std::vector<std::int32_t> medoids{0, 1};
     if (shift) {
