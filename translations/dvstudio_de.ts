@@ -223,14 +223,6 @@
         <source>Importing...</source>
         <translation>Wird importiert …</translation>
     </message>
-    <message>
-        <source>Cancel</source>
-        <translation>Abbrechen</translation>
-    </message>
-    <message>
-        <source>Importing %1...</source>
-        <translation>%1 wird importiert …</translation>
-    </message>
     <message numerus="yes">
         <source>Imported %n utterance(s)</source>
         <translation>
@@ -621,6 +613,10 @@
             <numerusform>%n Bilder verfolgt, %1 markiert, %2 Bilder/s</numerusform>
         </translation>
     </message>
+    <message>
+        <source>Tracking</source>
+        <translation>Verfolgung</translation>
+    </message>
 </context>
 <context>
     <name>dv::MainWindow</name>
@@ -655,10 +651,6 @@
     <message>
         <source>Open &amp;Recent</source>
         <translation>&amp;Zuletzt geöffnet</translation>
-    </message>
-    <message>
-        <source>&amp;Import...</source>
-        <translation>&amp;Importieren …</translation>
     </message>
     <message>
         <source>&amp;Close Project</source>
@@ -932,6 +924,14 @@
         <source>Reference width:</source>
         <translation>Referenzbreite:</translation>
     </message>
+    <message>
+        <source>The stored model cannot be used.</source>
+        <translation>Das gespeicherte Modell kann nicht verwendet werden.</translation>
+    </message>
+    <message>
+        <source>The stored model cannot be used: build it again.</source>
+        <translation>Das gespeicherte Modell kann nicht verwendet werden: Erstellen Sie es neu.</translation>
+    </message>
 </context>
 <context>
     <name>dv::MoveBoundary</name>
@@ -990,6 +990,17 @@
     </message>
 </context>
 <context>
+    <name>dv::ProjectDocument</name>
+    <message>
+        <source>%1 is running: wait for it to finish, or cancel it, before editing.</source>
+        <translation>%1 läuft: Warten Sie, bis es fertig ist, oder brechen Sie es ab, bevor Sie bearbeiten.</translation>
+    </message>
+    <message>
+        <source>%1 is running already.</source>
+        <translation>%1 läuft bereits.</translation>
+    </message>
+</context>
+<context>
     <name>dv::RecentFiles</name>
     <message>
         <source>No recent projects</source>
@@ -1017,14 +1028,12 @@
 <context>
     <name>dv::ResidualPlot</name>
     <message>
-        <source>fit
-residual</source>
-        <translation>Anpassungs-
-residuum</translation>
-    </message>
-    <message>
         <source>Not tracked yet</source>
         <translation>Noch nicht verfolgt</translation>
+    </message>
+    <message>
+        <source>fit residual</source>
+        <translation>Anpassungsresiduum</translation>
     </message>
 </context>
 <context>
@@ -1087,23 +1096,7 @@ residuum</translation>
     </message>
 </context>
 <context>
-    <name>dv::TimelineView</name>
-    <message>
-        <source>No utterance selected</source>
-        <translation>Keine Äußerung ausgewählt</translation>
-    </message>
-    <message>
-        <source>This utterance has no tiers: import a label file for it.</source>
-        <translation>Diese Äußerung hat keine Ebenen: Importieren Sie eine Etikettendatei dafür.</translation>
-    </message>
-    <message>
-        <source>seconds</source>
-        <translation>Sekunden</translation>
-    </message>
-    <message>
-        <source>waveform</source>
-        <translation>Wellenform</translation>
-    </message>
+    <name>dv::TierEditTool</name>
     <message>
         <source>Select a tier first.</source>
         <translation>Wählen Sie zuerst eine Ebene aus.</translation>
@@ -1121,12 +1114,38 @@ residuum</translation>
         <translation>Wählen Sie zuerst eine Grenze aus: Klicken Sie sie an oder verwenden Sie Umschalt+Links/Rechts.</translation>
     </message>
     <message>
+        <source>The boundary cannot move past its neighbours.</source>
+        <translation>Die Grenze kann nicht über ihre Nachbargrenzen hinaus verschoben werden.</translation>
+    </message>
+    <message>
         <source>Select an interval first.</source>
         <translation>Wählen Sie zuerst ein Intervall aus.</translation>
     </message>
+</context>
+<context>
+    <name>dv::TimelineRow</name>
     <message>
-        <source>The boundary cannot move past its neighbours.</source>
-        <translation>Die Grenze kann nicht über ihre Nachbargrenzen hinaus verschoben werden.</translation>
+        <source>seconds</source>
+        <translation>Sekunden</translation>
+    </message>
+    <message>
+        <source>waveform</source>
+        <translation>Wellenform</translation>
+    </message>
+</context>
+<context>
+    <name>dv::TimelineView</name>
+    <message>
+        <source>No utterance selected</source>
+        <translation>Keine Äußerung ausgewählt</translation>
+    </message>
+    <message>
+        <source>This utterance has no tiers: import a label file for it.</source>
+        <translation>Diese Äußerung hat keine Ebenen: Importieren Sie eine Etikettendatei dafür.</translation>
+    </message>
+    <message>
+        <source>Select an interval first.</source>
+        <translation>Wählen Sie zuerst ein Intervall aus.</translation>
     </message>
 </context>
 <context>

@@ -223,14 +223,6 @@
         <source>Importing...</source>
         <translation type="unfinished"></translation>
     </message>
-    <message>
-        <source>Cancel</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Importing %1...</source>
-        <translation type="unfinished"></translation>
-    </message>
     <message numerus="yes">
         <source>Imported %n utterance(s)</source>
         <translation>
@@ -621,6 +613,10 @@
             <numerusform>Tracked %n frames, %1 flagged, %2 frames/s</numerusform>
         </translation>
     </message>
+    <message>
+        <source>Tracking</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>dv::MainWindow</name>
@@ -654,10 +650,6 @@
     </message>
     <message>
         <source>Open &amp;Recent</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>&amp;Import...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -932,6 +924,14 @@
         <source>Reference width:</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>The stored model cannot be used.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The stored model cannot be used: build it again.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>dv::MoveBoundary</name>
@@ -990,6 +990,17 @@
     </message>
 </context>
 <context>
+    <name>dv::ProjectDocument</name>
+    <message>
+        <source>%1 is running: wait for it to finish, or cancel it, before editing.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 is running already.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>dv::RecentFiles</name>
     <message>
         <source>No recent projects</source>
@@ -1017,12 +1028,11 @@
 <context>
     <name>dv::ResidualPlot</name>
     <message>
-        <source>fit
-residual</source>
+        <source>Not tracked yet</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Not tracked yet</source>
+        <source>fit residual</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1086,23 +1096,7 @@ residual</source>
     </message>
 </context>
 <context>
-    <name>dv::TimelineView</name>
-    <message>
-        <source>No utterance selected</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>This utterance has no tiers: import a label file for it.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>seconds</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>waveform</source>
-        <translation type="unfinished"></translation>
-    </message>
+    <name>dv::TierEditTool</name>
     <message>
         <source>Select a tier first.</source>
         <translation type="unfinished"></translation>
@@ -1120,11 +1114,37 @@ residual</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Select an interval first.</source>
+        <source>The boundary cannot move past its neighbours.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>The boundary cannot move past its neighbours.</source>
+        <source>Select an interval first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>dv::TimelineRow</name>
+    <message>
+        <source>seconds</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>waveform</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>dv::TimelineView</name>
+    <message>
+        <source>No utterance selected</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This utterance has no tiers: import a label file for it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Select an interval first.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1873,6 +1893,170 @@ residual</source>
     </message>
     <message>
         <source>note: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--%1 needs a whole number of at least %2, not &apos;%3&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--cut-at is &apos;minima&apos; or &apos;extrema&apos;, not &apos;%1&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--method is &apos;graph&apos; or &apos;kmeans&apos;, not &apos;%1&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--sweep needs FIRST:LAST:STEP such as 40:600:5, not &apos;%1&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Wrote the knee plot to %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>interrupted; nothing of this step was stored</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Segmented: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Super-features: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>give either --k K or --sweep FIRST:LAST:STEP</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sweep: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Knee: k = %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Clustered: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The sweep ends at k = %1, below the %2 gestures</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Viseme model version %1 is now the current one</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The project has no viseme model yet; make one with &apos;dvtool cluster --k K&apos; or &apos;dvtool discover&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>version %1: %2 visemes by %3 from discovery run %4 (%5); %6</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&apos;minima&apos; of speed (default) or every &apos;extrema&apos; (minima and maxima)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Gaussian sigma smoothing the speed (default 1/30 s; 0: none)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Shortest gesture in frames (default 3)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>MAP weight of the background means (default 10)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Baum-Welch re-estimations at most (default 20)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The discovery run (default: the newest)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>With a sweep: write the knee plot (Dm, Dn against k) as PNG</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>With a sweep: write the knee plot as SVG</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&apos;graph&apos; (kNN graph + METIS, default) or &apos;kmeans&apos; (k-means++)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cut the tracked utterances into visual gestures</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cuts every utterance&apos;s track of the newest appearance model into gestures at the minima of the smoothed speed |dc/dt| (§4.2), with flagged frames interpolated and never cut at, and stores them as a new discovery run. Prints the number of gestures, their mean length in frames and the share spanning two or more phones.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Train the gesture background HMM and compute each gesture&apos;s super-feature</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Trains the 3-state left-to-right background HMM on [c, dc, ddc] of every gesture of a discovery run by Baum-Welch, MAP-adapts its means to each gesture and stores the adapted means minus the background means (180-D for a 20-D c) with the run, and the HMM as a model (§4.3).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cluster the super-features into dynamic visemes, or sweep k and find the knee</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>With --k, partitions the kNN similarity graph of the run&apos;s super-features into K visemes with METIS (or k-means++), prints Dm, Dn and phone-context purity, and stores the viseme model as the project&apos;s new current version. With --sweep (the paper: 40:600:5), measures Dm and Dn for every k of the range and prints the knee (Kneedle) (§4.4).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Number of visemes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sweep k over this range</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>With --sweep: print k, Dm and Dn per k, tab-separated</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>List the viseme model versions, show the current one, or choose another</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Lists every stored viseme model version (the current one marked with *). With --json, also the current model: per viseme its members, duration, median gesture and phone strings. With --current N, makes version N the current one.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Print JSON</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Make version N the current one</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The sweep&apos;s range (default 40:600:5, ended below the gesture count)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Segment, compute super-features, sweep k and cluster at the knee, in one go</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Runs segment, superfeatures, cluster --sweep and cluster --k at the knee on a tracked project, with the defaults of each, and prints each step&apos;s report.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
