@@ -8,6 +8,7 @@
 #include <metis.h>
 
 #include <cmath>
+#include <mutex>
 #include <limits>
 #include <type_traits>
 
@@ -78,6 +79,11 @@ Clustering partitionGraph(const SimilarityGraph &graph, const GraphClusterOption
     opts[METIS_OPTION_NCUTS] = options.cuts;
     opts[METIS_OPTION_UFACTOR] = static_cast<idx_t>(std::lround(1000.0 * (options.imbalance - 1.0)));
 
+    // One METIS call at a time: two at once on different threads give other partitions
+    // than either alone (tests/engine/visemes: ConcurrentPartitionsEqualSerialOnes), so
+    // some state of Debian's METIS 5.1 / GKlib is shared between threads after all.
+    static std::mutex metisMutex;
+    std::lock_guard<std::mutex> lock(metisMutex);
     const int rc = options.recursive
                        ? METIS_PartGraphRecursive(&nvtxs, &ncon, xadj.data(), adjncy.data(), nullptr, nullptr,
                                                   adjwgt.data(), &nparts, nullptr, nullptr, opts, &edgecut, part.data())

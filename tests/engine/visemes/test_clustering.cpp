@@ -4,6 +4,7 @@
 #include "visemetestdata.h"
 
 #include <dv/core/error.h>
+#include <dv/core/parallel.h>
 #include <dv/visemes/clustering.h>
 #include <dv/visemes/evaluation.h>
 #include <dv/visemes/knngraph.h>
@@ -135,6 +136,31 @@ TEST(GraphClustering, SameSeedSamePartition)
     const Clustering r = partitionGraph(graph, go);
     EXPECT_EQ(r.method, "metis-recursive");
     EXPECT_EQ(*std::max_element(r.labels.begin(), r.labels.end()), 5);
+}
+
+// The sweep runs several k at once; each partition must be the one a lone call gives.
+TEST(GraphClustering, ConcurrentPartitionsEqualSerialOnes)
+{
+    const auto b = dvtest::makeBlobs(60, 40, 20, 1.0, 5);
+    const auto graph = similarityGraph(buildKnnGraph(b.view(), {}), {});
+    std::vector<int> ks;
+    for (int k = 20; k <= 100; k += 5)
+        ks.push_back(k);
+    std::vector<std::vector<std::int32_t>> serial(ks.size()), concurrent(ks.size());
+    for (std::size_t p = 0; p < ks.size(); ++p) {
+        GraphClusterOptions go;
+        go.clusters = ks[p];
+        serial[p] = partitionGraph(graph, go).labels;
+    }
+    for (int round = 0; round < 3; ++round) {
+        dv::parallelFor(ks.size(), 2, [&](std::size_t p, const std::atomic<bool> &) {
+            GraphClusterOptions go;
+            go.clusters = ks[p];
+            concurrent[p] = partitionGraph(graph, go).labels;
+        });
+        for (std::size_t p = 0; p < ks.size(); ++p)
+            EXPECT_EQ(concurrent[p], serial[p]) << "k = " << ks[p] << ", round " << round;
+    }
 }
 
 TEST(GraphClustering, RefusesMoreClustersThanGestures)

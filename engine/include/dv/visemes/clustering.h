@@ -44,9 +44,9 @@ struct GraphClusterOptions
 };
 
 // Partitions the graph with METIS. Deterministic for a given seed. Safe to call from several
-// threads at once on different graphs: Debian's METIS 5.1 keeps its random state, memory
-// core and error jump buffers thread-local (GKlib's __thread; libmetis.so.5 has no other
-// writable globals than gk_getopt's). Throws dv::Error on invalid options or a METIS error.
+// threads, but the METIS calls themselves run one at a time (a process-wide lock):
+// concurrent calls were found to change each other's partitions, so Debian's METIS 5.1
+// shares some state between threads. Throws dv::Error on invalid options or a METIS error.
 Clustering partitionGraph(const SimilarityGraph &graph, const GraphClusterOptions &options);
 
 struct KMeansOptions
