@@ -10,7 +10,8 @@
 // BM_KnnGraph: exact 10-NN (and the 50-NN list a sweep keeps for Dn) over all rows, 2 threads.
 // BM_MetisCluster: one METIS k-way partition of the 10-NN similarity graph into 150 parts.
 // BM_KMeans: greedy k-means++ with k = 150, 2 threads.
-// BM_Sweep: the graph method for k = 40, 45, ..., 600: METIS, medoids, Dm and Dn per k.
+// BM_Sweep: the graph method for k = 40, 45, ..., 600: METIS, medoids, Dm and Dn per k
+// (DV_BENCH_SWEEP=first:last:step for another range), each k's time printed.
 
 #include "dv/visemes/clustering.h"
 #include "dv/visemes/evaluation.h"
@@ -125,8 +126,14 @@ void BM_Sweep(benchmark::State &state)
     SweepOptions o;
     o.threads = 2;
     o.knn.threads = 2;
+    // DV_BENCH_SWEEP=first:last:step narrows the range (default the paper's 40:600:5).
+    if (const char *env = std::getenv("DV_BENCH_SWEEP"))
+        std::sscanf(env, "%d:%d:%d", &o.first, &o.last, &o.step);
     for (auto _ : state) {
         const SweepResult r = sweepClusterCounts(view(), o);
+        for (const SweepPoint &p : r.points)
+            std::printf("  k = %3d: %7.2f s, Dn full searches %6zu, Dm %.4f, Dn %.4f\n", p.k, p.seconds, p.dnFullSearches,
+                        p.dm, p.dn);
         std::size_t searched = 0;
         for (const SweepPoint &p : r.points)
             searched += p.dnFullSearches;

@@ -4,6 +4,7 @@
 #include <dv/visemes/evaluation.h>
 
 #include "blockdistance.h"
+#include "nearestforeign.h"
 
 #include <dv/core/error.h>
 #include <dv/core/parallel.h>
@@ -110,6 +111,37 @@ std::vector<std::int32_t> clusterMedoids(FeatureView features, const Clustering 
 ClusterQuality clusterQuality(FeatureView features, const std::vector<std::int32_t> &labels,
                               const std::vector<std::int32_t> &medoids, const KnnGraph *neighbours, int threads)
 {
+    detail::ListedQuality listed = detail::listedQuality(features, labels, medoids, neighbours);
+    ClusterQuality q;
+    q.dm = listed.dm;
+    q.dn = listed.dn;
+    q.dnFullSearches = listed.search.size();
+    if (listed.search.empty())
+        return q;
+    // The others are searched exactly.
+    std::vector<std::pair<std::int32_t, std::int32_t>> search;
+    for (std::int32_t row : listed.search)
+        search.emplace_back(row, 0);
+    const std::vector<double> found = detail::nearestForeign(features, {labels.data()}, search, threads);
+    std::vector<double> nearest(features.rows);
+    for (std::size_t i = 0; i < features.rows; ++i)
+        nearest[i] = neighbours ? detail::listedForeign(*neighbours, labels.data(), i) : -1;
+    for (std::size_t s = 0; s < search.size(); ++s)
+        nearest[search[s].first] = found[s];
+    q.dn = detail::meanOf(nearest);
+    return q;
+}
+
+namespace detail {
+
+double meanOf(const std::vector<double> &v)
+{
+    return std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
+}
+
+ListedQuality listedQuality(FeatureView features, const std::vector<std::int32_t> &labels,
+                            const std::vector<std::int32_t> &medoids, const KnnGraph *neighbours)
+{
     checkFeatures(features);
     const std::size_t n = features.rows, d = features.cols;
     if (labels.size() != n)
@@ -117,13 +149,13 @@ ClusterQuality clusterQuality(FeatureView features, const std::vector<std::int32
                     " gestures");
     if (neighbours && neighbours->rows != n)
         throw Error("cluster quality: the neighbour graph is of other features");
-    ClusterQuality q;
+    ListedQuality q;
     bool twoClusters = false;
     for (std::size_t i = 0; i < n; ++i) {
         const std::int32_t l = labels[i];
         if (l < 0 || static_cast<std::size_t>(l) >= medoids.size() || medoids[l] < 0)
             throw Error("cluster quality: gesture " + std::to_string(i) + " has no cluster medoid");
-        q.dm += detail::distance(features.row(i), features.row(medoids[l]), d);
+        q.dm += distance(features.row(i), features.row(medoids[l]), d);
         twoClusters = twoClusters || l != labels[0];
     }
     q.dm /= static_cast<double>(n);
@@ -131,60 +163,136 @@ ClusterQuality clusterQuality(FeatureView features, const std::vector<std::int32
         q.dn = std::numeric_limits<double>::quiet_NaN(); // no other cluster to be near
         return q;
     }
-
-    // Dn: the first listed neighbour with another label is the nearest foreign gesture
-    // (the list is sorted by distance); the others are searched exactly.
+    // The first listed neighbour with another label is the nearest foreign gesture (the
+    // list is sorted by distance).
     std::vector<double> nearest(n, -1);
-    std::vector<std::int32_t> search;
     for (std::size_t i = 0; i < n; ++i) {
-        if (neighbours) {
-            for (int t = 0; t < neighbours->neighbours; ++t) {
-                if (labels[neighbours->neighboursOf(i)[t]] != labels[i]) {
-                    nearest[i] = neighbours->distancesOf(i)[t];
-                    break;
+        nearest[i] = neighbours ? listedForeign(*neighbours, labels.data(), i) : -1;
+        if (nearest[i] < 0)
+            q.search.push_back(static_cast<std::int32_t>(i));
+    }
+    if (q.search.empty())
+        q.dn = meanOf(nearest);
+    return q;
+}
+
+double listedForeign(const KnnGraph &neighbours, const std::int32_t *labels, std::size_t row)
+{
+    const std::int32_t own = labels[row];
+    for (int t = 0; t < neighbours.neighbours; ++t) {
+        if (labels[neighbours.neighboursOf(row)[t]] != own)
+            return neighbours.distancesOf(row)[t];
+    }
+    return -1;
+}
+
+std::vector<double> nearestForeign(FeatureView features, const std::vector<const std::int32_t *> &labellings,
+                                   const std::vector<std::pair<std::int32_t, std::int32_t>> &queries, int threads)
+{
+    std::vector<double> result(queries.size(), std::numeric_limits<double>::infinity());
+    if (queries.empty())
+        return result;
+    const std::size_t n = features.rows, d = features.cols;
+    // The queries grouped by row: row r's labellings are order[begin[g]] .. order[begin[g + 1]).
+    std::vector<std::size_t> order(queries.size());
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return queries[a] < queries[b]; });
+    std::vector<std::int32_t> rowsOf;
+    std::vector<std::size_t> begin;
+    for (std::size_t q = 0; q < order.size(); ++q) {
+        if (q == 0 || queries[order[q]].first != queries[order[q - 1]].first) {
+            rowsOf.push_back(queries[order[q]].first);
+            begin.push_back(q);
+        }
+    }
+    begin.push_back(order.size());
+
+    const ConstRowMap x = asMatrix(features);
+    const Eigen::VectorXd norms = x.rowwise().squaredNorm();
+    const double maxNorm = std::sqrt(norms.maxCoeff());
+    // |computed - exact| of a GEMM-form squared distance is below (D + 4) u (|a| + |b|)^2
+    // (a dot product of length D, two norms and two additions, u = 2^-53); a candidate is
+    // kept while within twice that of the best, so that neither side's error can hide it.
+    const double unit = std::ldexp(1.0, -53) * (static_cast<double>(d) + 4.0) * 2.0 * 2.0;
+    constexpr Eigen::Index kQuery = 256, kReference = 2048;
+    const Eigen::Index rows = static_cast<Eigen::Index>(n);
+    const std::size_t blocks = (rowsOf.size() + kQuery - 1) / kQuery;
+    parallelFor(blocks, threads, [&](std::size_t b, const std::atomic<bool> &) {
+        const std::size_t g0 = b * kQuery, ng = std::min<std::size_t>(kQuery, rowsOf.size() - g0);
+        RowMatrix qm(static_cast<Eigen::Index>(ng), x.cols());
+        Eigen::VectorXd qn(static_cast<Eigen::Index>(ng));
+        for (std::size_t i = 0; i < ng; ++i) {
+            qm.row(static_cast<Eigen::Index>(i)) = x.row(rowsOf[g0 + i]);
+            qn[static_cast<Eigen::Index>(i)] = norms[rowsOf[g0 + i]];
+        }
+        struct State
+        {
+            std::vector<const std::int32_t *> labels; // the row's labellings
+            std::vector<std::int32_t> own;            // its label in each
+            std::vector<double> best;       // GEMM-form squared distance of the best so far
+            double worst = std::numeric_limits<double>::infinity(); // max of best
+            double margin = 0;
+            std::vector<std::pair<double, std::int32_t>> candidates;
+        };
+        std::vector<State> state(ng);
+        for (std::size_t i = 0; i < ng; ++i) {
+            const std::size_t g = g0 + i;
+            for (std::size_t q = begin[g]; q < begin[g + 1]; ++q) {
+                state[i].labels.push_back(labellings[queries[order[q]].second]);
+                state[i].own.push_back(state[i].labels.back()[rowsOf[g]]);
+            }
+            state[i].best.assign(state[i].own.size(), std::numeric_limits<double>::infinity());
+            const double s = std::sqrt(qn[static_cast<Eigen::Index>(i)]) + maxNorm;
+            state[i].margin = unit * s * s;
+        }
+        Eigen::MatrixXd d2; // reference x query: a query's distances are contiguous
+        for (Eigen::Index r0 = 0; r0 < rows; r0 += kReference) {
+            const Eigen::Index nr = std::min(kReference, rows - r0);
+            squaredDistances(x.middleRows(r0, nr), norms.segment(r0, nr), qm, qn, d2);
+            for (std::size_t i = 0; i < ng; ++i) {
+                State &st = state[i];
+                const double *col = d2.col(static_cast<Eigen::Index>(i)).data();
+                for (Eigen::Index j = 0; j < nr; ++j) {
+                    const double v = col[j];
+                    if (v > st.worst + st.margin)
+                        continue;
+                    const std::int32_t row = static_cast<std::int32_t>(r0 + j);
+                    bool foreign = false;
+                    for (std::size_t t = 0; t < st.own.size(); ++t) {
+                        if (st.labels[t][row] != st.own[t]) {
+                            foreign = true;
+                            st.best[t] = std::min(st.best[t], v);
+                        }
+                    }
+                    if (!foreign)
+                        continue;
+                    st.candidates.emplace_back(v, row);
+                    st.worst = *std::max_element(st.best.begin(), st.best.end());
+                }
+                if (st.candidates.size() > 4096) {
+                    const double limit = st.worst + st.margin;
+                    std::erase_if(st.candidates, [&](const auto &c) { return c.first > limit; });
                 }
             }
         }
-        if (nearest[i] < 0)
-            search.push_back(static_cast<std::int32_t>(i));
-    }
-    q.dnFullSearches = search.size();
-    if (!search.empty()) {
-        const detail::ConstRowMap x = detail::asMatrix(features);
-        const Eigen::VectorXd norms = x.rowwise().squaredNorm();
-        constexpr Eigen::Index kQuery = 256, kReference = 2048;
-        const Eigen::Index rows = static_cast<Eigen::Index>(n);
-        const std::size_t blocks = (search.size() + kQuery - 1) / kQuery;
-        parallelFor(blocks, threads, [&](std::size_t b, const std::atomic<bool> &) {
-            const std::size_t s0 = b * kQuery, ns = std::min<std::size_t>(kQuery, search.size() - s0);
-            const std::vector<std::int32_t> qs(search.begin() + static_cast<std::ptrdiff_t>(s0),
-                                               search.begin() + static_cast<std::ptrdiff_t>(s0 + ns));
-            const detail::RowMatrix qm = gather(x, qs);
-            Eigen::VectorXd qn(static_cast<Eigen::Index>(ns));
-            for (std::size_t i = 0; i < ns; ++i)
-                qn[static_cast<Eigen::Index>(i)] = norms[qs[i]];
-            std::vector<double> best(ns, std::numeric_limits<double>::infinity());
-            std::vector<std::int32_t> arg(ns, -1);
-            Eigen::MatrixXd d2;
-            for (Eigen::Index r0 = 0; r0 < rows; r0 += kReference) {
-                const Eigen::Index nr = std::min(kReference, rows - r0);
-                detail::squaredDistances(qm, qn, x.middleRows(r0, nr), norms.segment(r0, nr), d2);
-                for (std::size_t i = 0; i < ns; ++i) {
-                    const std::int32_t own = labels[qs[i]];
-                    for (Eigen::Index j = 0; j < nr; ++j) {
-                        if (labels[r0 + j] != own && d2(static_cast<Eigen::Index>(i), j) < best[i]) {
-                            best[i] = d2(static_cast<Eigen::Index>(i), j);
-                            arg[i] = static_cast<std::int32_t>(r0 + j);
-                        }
-                    }
+        for (std::size_t i = 0; i < ng; ++i) {
+            State &st = state[i];
+            const std::size_t g = g0 + i;
+            const double limit = st.worst + st.margin;
+            for (const auto &[v, row] : st.candidates) {
+                if (v > limit)
+                    continue;
+                const double exact = distance(features.row(rowsOf[g]), features.row(row), d);
+                for (std::size_t t = 0; t < st.own.size(); ++t) {
+                    if (st.labels[t][row] != st.own[t])
+                        result[order[begin[g] + t]] = std::min(result[order[begin[g] + t]], exact);
                 }
             }
-            for (std::size_t i = 0; i < ns; ++i)
-                nearest[qs[i]] = detail::distance(features.row(qs[i]), features.row(arg[i]), d);
-        });
-    }
-    q.dn = std::accumulate(nearest.begin(), nearest.end(), 0.0) / static_cast<double>(n);
-    return q;
+        }
+    });
+    return result;
 }
+
+} // namespace detail
 
 } // namespace dv::visemes

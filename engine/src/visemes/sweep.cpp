@@ -3,6 +3,8 @@
 
 #include <dv/visemes/evaluation.h>
 
+#include "nearestforeign.h"
+
 #include <dv/core/error.h>
 #include <dv/core/parallel.h>
 
@@ -44,12 +46,12 @@ bool SweepOptions::isValid(std::string *error) const
 
 std::string SweepResult::briefReport() const
 {
-    char buf[256];
+    char buf[320];
     std::snprintf(buf, sizeof buf, "sweep over %zu values of k (%d..%d) on %zu x %zu: knee k = %d (Dm knee %s, Dn knee %s); "
-                  "kNN %.1f s, sweep %.1f s",
+                  "kNN %.1f s, sweep %.1f s (of which the Dn search %.1f s)",
                   points.size(), points.empty() ? 0 : points.front().k, points.empty() ? 0 : points.back().k, rows, cols,
                   kneeK, dmKnee ? std::to_string(*dmKnee).c_str() : "-", dnKnee ? std::to_string(*dnKnee).c_str() : "-",
-                  knnSeconds, sweepSeconds);
+                  knnSeconds, sweepSeconds, dnSearchSeconds);
     return buf;
 }
 
@@ -84,8 +86,14 @@ SweepResult sweepClusterCounts(FeatureView features, const SweepOptions &options
         graph = similarityGraph(neighbours, sim);
 
     const auto start = std::chrono::steady_clock::now();
-    // Each k on one thread; the values of k spread over the threads (METIS is safe to run
-    // concurrently, see partitionGraph).
+    // Each k on one thread; the values of k spread over the threads (the METIS calls
+    // themselves take turns, see partitionGraph; medoids and Dm overlap). Dn is read from
+    // the neighbour list where it can be; the rows whose list holds no other cluster are
+    // searched afterwards for all k in one pass. (A search per k costs N^2 D each time, and
+    // when clusters hold more than dnNeighbours close gestures most rows need one at small
+    // k: at N = 20,000 that made the sweep take hours.)
+    std::vector<std::vector<std::int32_t>> labelsOf(result.points.size()); // kept for k with searches
+    std::vector<std::vector<std::int32_t>> searchOf(result.points.size());
     parallelFor(
         result.points.size(), options.threads,
         [&](std::size_t p, const std::atomic<bool> &) {
@@ -103,18 +111,53 @@ SweepResult sweepClusterCounts(FeatureView features, const SweepOptions &options
                 c = kmeansPlusPlus(features, m);
             }
             const std::vector<std::int32_t> medoids = clusterMedoids(features, c, options.medoids);
-            const ClusterQuality q = clusterQuality(features, c.labels, medoids, &neighbours, 1);
+            const detail::ListedQuality q = detail::listedQuality(features, c.labels, medoids, &neighbours);
             pt.dm = q.dm;
-            pt.dn = q.dn;
-            pt.dnFullSearches = q.dnFullSearches;
+            pt.dnFullSearches = q.search.size();
             pt.edgeCut = c.edgeCut;
+            if (q.search.empty()) {
+                pt.dn = q.dn;
+            } else {
+                searchOf[p] = q.search;
+                labelsOf[p] = std::move(c.labels);
+            }
             pt.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         },
         [&](std::size_t done) {
             return !progress ||
-                   progress(0.3 + 0.7 * static_cast<double>(done) / static_cast<double>(result.points.size()),
+                   progress(0.3 + 0.6 * static_cast<double>(done) / static_cast<double>(result.points.size()),
                             "clustering for each k");
         });
+    std::vector<const std::int32_t *> labellings;
+    std::vector<std::size_t> pointOf;
+    std::vector<std::pair<std::int32_t, std::int32_t>> queries;
+    for (std::size_t p = 0; p < result.points.size(); ++p) {
+        if (searchOf[p].empty())
+            continue;
+        for (std::int32_t row : searchOf[p])
+            queries.emplace_back(row, static_cast<std::int32_t>(labellings.size()));
+        labellings.push_back(labelsOf[p].data());
+        pointOf.push_back(p);
+    }
+    if (!queries.empty()) {
+        reportProgress(progress, 0.9, "nearest other-cluster gestures");
+        const auto t0 = std::chrono::steady_clock::now();
+        const std::vector<double> found = detail::nearestForeign(features, labellings, queries, options.knn.threads);
+        result.dnSearchSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        // Each k's Dn summed in row order, as clusterQuality does.
+        std::vector<std::vector<double>> foundOf(labellings.size());
+        for (std::size_t q = 0; q < queries.size(); ++q)
+            foundOf[static_cast<std::size_t>(queries[q].second)].push_back(found[q]);
+        for (std::size_t l = 0; l < labellings.size(); ++l) {
+            const std::size_t p = pointOf[l];
+            std::vector<double> nearest(n);
+            for (std::size_t i = 0; i < n; ++i)
+                nearest[i] = detail::listedForeign(neighbours, labellings[l], i);
+            for (std::size_t s = 0; s < searchOf[p].size(); ++s)
+                nearest[searchOf[p][s]] = foundOf[l][s]; // searchOf is ascending, as are the queries of l
+            result.points[p].dn = detail::meanOf(nearest);
+        }
+    }
     result.sweepSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
     // Figure 5: "the errors have been scaled to the range 0...1": min-max over the sweep.

@@ -100,4 +100,35 @@ TEST(Sweep, KneeOfFiveClustersIsNearFive)
     EXPECT_NEAR(kmeans.kneeK, 5, 1) << kmeans.briefReport();
 }
 
+// The sweep finds Dn for all k in one shared search; each k's Dm and Dn must be what one
+// clustering measured alone gives (with no neighbour list: every row searched).
+TEST(Sweep, EachPointEqualsItsClusteringMeasuredAlone)
+{
+    const auto b = dvtest::makeBlobs(12, 30, 8, 1.2, 21); // blobs larger than the Dn list
+    SweepOptions o;
+    o.first = 2;
+    o.last = 30;
+    o.step = 4;
+    o.threads = 2;
+    o.knn.neighbours = 6;
+    o.dnNeighbours = 10;
+    const SweepResult r = sweepClusterCounts(b.view(), o);
+    KnnOptions ko;
+    ko.neighbours = 10;
+    SimilarityOptions so;
+    so.neighbours = 6;
+    const SimilarityGraph graph = similarityGraph(buildKnnGraph(b.view(), ko), so);
+    std::size_t searched = 0;
+    for (const SweepPoint &p : r.points) {
+        GraphClusterOptions go;
+        go.clusters = p.k;
+        const Clustering c = partitionGraph(graph, go);
+        const ClusterQuality q = clusterQuality(b.view(), c.labels, clusterMedoids(b.view(), c), nullptr, 1);
+        EXPECT_DOUBLE_EQ(p.dm, q.dm) << "k = " << p.k;
+        EXPECT_DOUBLE_EQ(p.dn, q.dn) << "k = " << p.k;
+        searched += p.dnFullSearches;
+    }
+    EXPECT_GT(searched, 100u); // the shared search did serve several k
+}
+
 } // namespace

@@ -102,7 +102,9 @@ struct SweepPoint
     double dmScaled = 0, dnScaled = 0; // min-max scaled over the sweep to 0..1, as figure 5
     std::size_t dnFullSearches = 0;
     std::int64_t edgeCut = -1;
-    double seconds = 0; // clustering, medoids and measures for this k (one thread)
+    // Clustering, medoids, Dm and Dn from the neighbour list for this k (one thread); the
+    // search for the rows the list does not answer is shared by all k (dnSearchSeconds).
+    double seconds = 0;
 };
 
 struct SweepResult
@@ -113,6 +115,9 @@ struct SweepResult
     int kneeK = 0;
     std::optional<int> dmKnee, dnKnee;
     double knnSeconds = 0, sweepSeconds = 0;
+    // Of sweepSeconds: the one pass that finds, for every k at once, the nearest gesture of
+    // another cluster for the rows whose neighbour list holds none.
+    double dnSearchSeconds = 0;
     std::size_t rows = 0, cols = 0;
 
     std::string briefReport() const;
