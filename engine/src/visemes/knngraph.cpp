@@ -56,27 +56,107 @@ std::string KnnGraph::briefReport() const
 
 namespace {
 
-// Row i's best `k` so far, ascending by (distance, index).
-struct BoundedList
+// One query row's candidates: every row whose screened squared distance (GEMM form, in
+// Scalar) lies within `margin` of the k-th smallest screened so far. `margin` is twice a
+// rigorous bound of the screening's error against the direct double distance, so no row
+// of the exact k nearest is ever dropped.
+struct Candidates
 {
-    double *d;
-    std::int32_t *idx;
-    int k;
+    std::vector<std::pair<double, std::int32_t>> kept;
+    double limit = std::numeric_limits<double>::infinity();
+    double margin = 0;
+    int k = 0;
 
-    void offer(double dist, std::int32_t j)
+    void prune()
     {
-        if (dist > d[k - 1] || (dist == d[k - 1] && j >= idx[k - 1]))
+        if (kept.size() < static_cast<std::size_t>(k))
             return;
-        int p = k - 1;
-        while (p > 0 && (d[p - 1] > dist || (d[p - 1] == dist && idx[p - 1] > j))) {
-            d[p] = d[p - 1];
-            idx[p] = idx[p - 1];
-            --p;
-        }
-        d[p] = dist;
-        idx[p] = j;
+        std::nth_element(kept.begin(), kept.begin() + (k - 1), kept.end());
+        limit = kept[static_cast<std::size_t>(k - 1)].first + margin;
+        std::erase_if(kept, [&](const auto &c) { return c.first > limit; });
     }
 };
+
+template<typename Scalar>
+void searchKnn(FeatureView features, const KnnOptions &options, KnnGraph &g, const ProgressCallback &progress)
+{
+    using Matrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+    using Vector = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
+    const std::size_t n = features.rows, dims = features.cols;
+    const int k = options.neighbours;
+    // Centred (distances do not change; the GEMM form loses less to cancellation), in Scalar.
+    const detail::ConstRowMap x = detail::asMatrix(features);
+    const Eigen::RowVectorXd mean = x.colwise().mean();
+    const Matrix y = (x.rowwise() - mean).template cast<Scalar>();
+    const Vector norms = y.rowwise().squaredNorm();
+    const double maxNorm = std::sqrt(static_cast<double>(norms.maxCoeff()));
+    // Against the direct double distance of the original rows, a screened squared distance
+    // errs by less than (2 D + 8) u S^2, S = |a| + |b| (centred norms), u the unit roundoff
+    // of Scalar: rounding the centred rows (2 u S^2) plus a GEMM-form dot product of length
+    // D and its norms and sums in Scalar ((D + 4) u S^2 at most); doubled for safety. The
+    // margin is twice that: one bound for each side of a comparison.
+    const double u = std::numeric_limits<Scalar>::epsilon() / 2;
+    const double errorPerS2 = 2.0 * (2.0 * static_cast<double>(dims) + 8.0) * u;
+
+    const Eigen::Index qb = options.queryBlock, rb = options.referenceBlock;
+    const std::size_t blocks = (n + qb - 1) / qb;
+    const Eigen::Index rows = static_cast<Eigen::Index>(n);
+    parallelFor(
+        blocks, options.threads,
+        [&](std::size_t b, const std::atomic<bool> &stop) {
+            const Eigen::Index q0 = static_cast<Eigen::Index>(b) * qb;
+            const Eigen::Index nq = std::min(qb, rows - q0);
+            std::vector<Candidates> cand(static_cast<std::size_t>(nq));
+            for (Eigen::Index i = 0; i < nq; ++i) {
+                const double sq = std::sqrt(static_cast<double>(norms[q0 + i])) + maxNorm;
+                cand[i].margin = 2.0 * errorPerS2 * sq * sq;
+                cand[i].k = k;
+                cand[i].kept.reserve(static_cast<std::size_t>(4 * k + 64));
+            }
+            const std::size_t pruneAt = static_cast<std::size_t>(4 * k + 64);
+            Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> dot; // reference x query
+            for (Eigen::Index r0 = 0; r0 < rows && !stop; r0 += rb) {
+                const Eigen::Index nr = std::min(rb, rows - r0);
+                dot.noalias() = y.middleRows(r0, nr) * y.middleRows(q0, nq).transpose();
+                const Scalar *rn = norms.data() + r0;
+                for (Eigen::Index i = 0; i < nq; ++i) {
+                    Candidates &c = cand[static_cast<std::size_t>(i)];
+                    const Scalar *col = dot.col(i).data();
+                    const Scalar qn = norms[q0 + i];
+                    const std::int32_t self = static_cast<std::int32_t>(q0 + i);
+                    const double limit = c.limit;
+                    for (Eigen::Index j = 0; j < nr; ++j) {
+                        const Scalar v = qn + rn[j] - Scalar(2) * col[j];
+                        if (static_cast<double>(v) <= limit) {
+                            const std::int32_t row = static_cast<std::int32_t>(r0 + j);
+                            if (row != self)
+                                c.kept.emplace_back(static_cast<double>(v), row);
+                        }
+                    }
+                    if (c.kept.size() >= pruneAt || !std::isfinite(c.limit))
+                        c.prune();
+                }
+            }
+            // The kept rows measured directly, sorted by (distance, index); the first k.
+            for (Eigen::Index i = 0; i < nq; ++i) {
+                Candidates &c = cand[static_cast<std::size_t>(i)];
+                c.prune();
+                const std::size_t row = static_cast<std::size_t>(q0 + i);
+                std::vector<std::pair<double, std::int32_t>> exact;
+                exact.reserve(c.kept.size());
+                for (const auto &[v, j] : c.kept)
+                    exact.emplace_back(detail::distance(features.row(row), features.row(j), dims), j);
+                std::partial_sort(exact.begin(), exact.begin() + k, exact.end());
+                for (int t = 0; t < k; ++t) {
+                    g.distance[row * k + t] = exact[t].first;
+                    g.index[row * k + t] = exact[t].second;
+                }
+            }
+        },
+        [&](std::size_t done) {
+            return !progress || progress(static_cast<double>(done) / static_cast<double>(blocks), "nearest neighbours");
+        });
+}
 
 } // namespace
 
@@ -93,56 +173,19 @@ KnnGraph buildKnnGraph(FeatureView features, const KnnOptions &options, const Pr
                     std::to_string(n) + " gestures");
     const auto start = std::chrono::steady_clock::now();
 
-    const detail::ConstRowMap x = detail::asMatrix(features);
-    const Eigen::VectorXd norms = x.rowwise().squaredNorm();
-
     KnnGraph g;
     g.rows = n;
     g.neighbours = k;
     g.index.assign(n * k, std::numeric_limits<std::int32_t>::max());
     g.distance.assign(n * k, std::numeric_limits<double>::infinity());
-
-    const Eigen::Index qb = options.queryBlock, rb = options.referenceBlock;
-    const std::size_t blocks = (n + qb - 1) / qb;
-    const Eigen::Index rows = static_cast<Eigen::Index>(n);
-    parallelFor(
-        blocks, options.threads,
-        [&](std::size_t b, const std::atomic<bool> &stop) {
-            const Eigen::Index q0 = static_cast<Eigen::Index>(b) * qb;
-            const Eigen::Index nq = std::min(qb, rows - q0);
-            Eigen::MatrixXd d2;
-            for (Eigen::Index r0 = 0; r0 < rows && !stop; r0 += rb) {
-                const Eigen::Index nr = std::min(rb, rows - r0);
-                detail::squaredDistances(x.middleRows(q0, nq), norms.segment(q0, nq), x.middleRows(r0, nr),
-                                         norms.segment(r0, nr), d2);
-                for (Eigen::Index i = 0; i < nq; ++i) {
-                    const std::size_t row = static_cast<std::size_t>(q0 + i);
-                    BoundedList list{g.distance.data() + row * k, g.index.data() + row * k, k};
-                    for (Eigen::Index j = 0; j < nr; ++j) {
-                        if (r0 + j != q0 + i)
-                            list.offer(d2(i, j), static_cast<std::int32_t>(r0 + j));
-                    }
-                }
-            }
-            // Recompute the kept distances directly and re-sort: the GEMM form loses digits
-            // when ||a||^2 >> ||a - b||^2.
-            for (Eigen::Index i = 0; i < nq; ++i) {
-                const std::size_t row = static_cast<std::size_t>(q0 + i);
-                std::int32_t *idx = g.index.data() + row * k;
-                double *dist = g.distance.data() + row * k;
-                std::vector<std::pair<double, std::int32_t>> tmp(k);
-                for (int t = 0; t < k; ++t)
-                    tmp[t] = {detail::distance(features.row(row), features.row(idx[t]), features.cols), idx[t]};
-                std::sort(tmp.begin(), tmp.end());
-                for (int t = 0; t < k; ++t) {
-                    dist[t] = tmp[t].first;
-                    idx[t] = tmp[t].second;
-                }
-            }
-        },
-        [&](std::size_t done) {
-            return !progress || progress(static_cast<double>(done) / static_cast<double>(blocks), "nearest neighbours");
-        });
+    // Screening in float is twice as fast; double when the centred values would overflow
+    // float's squares or when asked.
+    const detail::ConstRowMap x = detail::asMatrix(features);
+    const double spread = (x.rowwise() - x.colwise().mean()).cwiseAbs().maxCoeff();
+    if (options.floatScreening && spread * spread * static_cast<double>(features.cols) < 1e30)
+        searchKnn<float>(features, options, g, progress);
+    else
+        searchKnn<double>(features, options, g, progress);
     g.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return g;
 }

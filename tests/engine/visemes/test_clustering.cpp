@@ -49,6 +49,47 @@ TEST(KnnGraph, MatchesBruteForceOnRandomData)
     }
 }
 
+// The screening (float or double GEMMs) must never change the answer: the exact k nearest
+// by the direct distance, ties to the lower index, even far from the origin (where the
+// GEMM form cancels) and with duplicated rows (exact ties).
+TEST(KnnGraph, ExactWithTiesFarFromTheOrigin)
+{
+    const std::size_t n = 420, d = 40;
+    auto values = dvtest::randomMatrix(n, d, 9);
+    for (std::size_t i = 0; i < n; ++i) {
+        for (std::size_t c = 0; c < d; ++c)
+            values[i * d + c] = 1e6 + 0.01 * values[i * d + c];
+        if (i % 7 == 3) // a duplicate of the row before: every query sees exact ties
+            std::copy_n(values.begin() + (i - 1) * d, d, values.begin() + i * d);
+        if (i % 7 == 5) { // the row before moved by 1e-6 of the spread: near ties float cannot split
+            std::copy_n(values.begin() + (i - 1) * d, d, values.begin() + i * d);
+            values[i * d + i % d] += 1e-8;
+        }
+    }
+    const FeatureView f{values.data(), n, d};
+    for (const bool useFloat : {true, false}) {
+        KnnOptions o;
+        o.neighbours = 12;
+        o.threads = 2;
+        o.queryBlock = 33;
+        o.referenceBlock = 64;
+        o.floatScreening = useFloat;
+        const KnnGraph g = buildKnnGraph(f, o);
+        for (std::size_t i = 0; i < n; ++i) {
+            std::vector<std::pair<double, std::int32_t>> all;
+            for (std::size_t j = 0; j < n; ++j) {
+                if (j != i)
+                    all.push_back({directDistance(f, i, j), static_cast<std::int32_t>(j)});
+            }
+            std::sort(all.begin(), all.end());
+            for (int t = 0; t < o.neighbours; ++t) {
+                ASSERT_EQ(g.neighboursOf(i)[t], all[t].second) << "float " << useFloat << ", row " << i << " #" << t;
+                ASSERT_EQ(g.distancesOf(i)[t], all[t].first) << "float " << useFloat << ", row " << i << " #" << t;
+            }
+        }
+    }
+}
+
 TEST(KnnGraph, SimilarityGraphIsSymmetricAndHoldsEveryNeighbour)
 {
     const std::size_t n = 200, d = 5;

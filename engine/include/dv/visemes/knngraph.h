@@ -24,6 +24,9 @@ struct KnnOptions
     // reference blocks of `referenceBlock` rows (one GEMM each).
     int queryBlock = 256;
     int referenceBlock = 2048;
+    // Screen candidates with float GEMMs (twice the throughput of double) rather than
+    // double; either way the result is exact (see buildKnnGraph).
+    bool floatScreening = true;
 
     bool isValid(std::string *error) const;
 };
@@ -43,12 +46,15 @@ struct KnnGraph
     std::string briefReport() const;
 };
 
-// Exact brute force in blocks: ||a||^2 + ||b||^2 - 2 a.b with one GEMM per block pair, the
-// query blocks spread over threads (dv::parallelFor), a bounded sorted list per row, and the
-// kept distances recomputed directly as sqrt(sum (a-b)^2) so cancellation cannot distort them.
-// Cost: N^2 D multiply-adds (the GEMMs) plus N^2 comparisons; memory O(N k + threads *
-// queryBlock * referenceBlock). Throws dv::Error on invalid options or features, and
-// dv::Cancelled when `progress` says stop.
+// Exact brute force in blocks. The rows are centred, and for each query block one GEMM per
+// reference block screens every pair by ||a||^2 + ||b||^2 - 2 a.b (in float unless
+// `floatScreening` is off or the values are too large for it); each row keeps every
+// candidate within a rigorous bound of that form's rounding error of its k-th best, and
+// only those are measured directly as sqrt(sum (a-b)^2) and sorted by (distance, index).
+// So the result is the exact k nearest of the direct distances, ties to the lower index.
+// Cost: N^2 D multiply-adds (the GEMMs) plus N^2 comparisons; memory O(N k + N D floats +
+// threads * queryBlock * referenceBlock). Throws dv::Error on invalid options or features,
+// and dv::Cancelled when `progress` says stop.
 KnnGraph buildKnnGraph(FeatureView features, const KnnOptions &options, const ProgressCallback &progress = {});
 
 struct SimilarityOptions
