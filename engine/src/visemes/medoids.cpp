@@ -207,22 +207,29 @@ std::vector<double> nearestForeign(FeatureView features, const std::vector<const
     }
     begin.push_back(order.size());
 
+    // Screened in float: centred and scaled by a power of two (exact, and it keeps float's
+    // squares in range; the order of distances does not change). Against the direct double distance, a screened squared
+    // distance errs by less than (2 D + 8) u S^2, S = |a| + |b| (centred norms), u float's
+    // unit roundoff (see buildKnnGraph); doubled for safety, and a candidate is kept while
+    // within twice that of the best, so that neither side's error can hide it.
+    using Matrix = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
     const ConstRowMap x = asMatrix(features);
-    const Eigen::VectorXd norms = x.rowwise().squaredNorm();
-    const double maxNorm = std::sqrt(norms.maxCoeff());
-    // |computed - exact| of a GEMM-form squared distance is below (D + 4) u (|a| + |b|)^2
-    // (a dot product of length D, two norms and two additions, u = 2^-53); a candidate is
-    // kept while within twice that of the best, so that neither side's error can hide it.
-    const double unit = std::ldexp(1.0, -53) * (static_cast<double>(d) + 4.0) * 2.0 * 2.0;
+    const Eigen::RowVectorXd mean = x.colwise().mean();
+    const double spread = (x.rowwise() - mean).cwiseAbs().maxCoeff();
+    const double scale = spread > 0 ? std::ldexp(1.0, -std::ilogb(spread)) : 1.0;
+    const Matrix y = ((x.rowwise() - mean) * scale).cast<float>();
+    const Eigen::VectorXf norms = y.rowwise().squaredNorm();
+    const double maxNorm = std::sqrt(static_cast<double>(norms.maxCoeff()));
+    const double unit = 2.0 * (2.0 * static_cast<double>(d) + 8.0) * (std::numeric_limits<float>::epsilon() / 2) * 2.0;
     constexpr Eigen::Index kQuery = 256, kReference = 2048;
     const Eigen::Index rows = static_cast<Eigen::Index>(n);
     const std::size_t blocks = (rowsOf.size() + kQuery - 1) / kQuery;
     parallelFor(blocks, threads, [&](std::size_t b, const std::atomic<bool> &) {
         const std::size_t g0 = b * kQuery, ng = std::min<std::size_t>(kQuery, rowsOf.size() - g0);
-        RowMatrix qm(static_cast<Eigen::Index>(ng), x.cols());
-        Eigen::VectorXd qn(static_cast<Eigen::Index>(ng));
+        Matrix qm(static_cast<Eigen::Index>(ng), y.cols());
+        Eigen::VectorXf qn(static_cast<Eigen::Index>(ng));
         for (std::size_t i = 0; i < ng; ++i) {
-            qm.row(static_cast<Eigen::Index>(i)) = x.row(rowsOf[g0 + i]);
+            qm.row(static_cast<Eigen::Index>(i)) = y.row(rowsOf[g0 + i]);
             qn[static_cast<Eigen::Index>(i)] = norms[rowsOf[g0 + i]];
         }
         struct State
@@ -242,18 +249,20 @@ std::vector<double> nearestForeign(FeatureView features, const std::vector<const
                 state[i].own.push_back(state[i].labels.back()[rowsOf[g]]);
             }
             state[i].best.assign(state[i].own.size(), std::numeric_limits<double>::infinity());
-            const double s = std::sqrt(qn[static_cast<Eigen::Index>(i)]) + maxNorm;
+            const double s = std::sqrt(static_cast<double>(qn[static_cast<Eigen::Index>(i)])) + maxNorm;
             state[i].margin = unit * s * s;
         }
-        Eigen::MatrixXd d2; // reference x query: a query's distances are contiguous
+        Eigen::MatrixXf dot; // reference x query: a query's products are contiguous
         for (Eigen::Index r0 = 0; r0 < rows; r0 += kReference) {
             const Eigen::Index nr = std::min(kReference, rows - r0);
-            squaredDistances(x.middleRows(r0, nr), norms.segment(r0, nr), qm, qn, d2);
+            dot.noalias() = y.middleRows(r0, nr) * qm.transpose();
+            const float *rn = norms.data() + r0;
             for (std::size_t i = 0; i < ng; ++i) {
                 State &st = state[i];
-                const double *col = d2.col(static_cast<Eigen::Index>(i)).data();
+                const float *col = dot.col(static_cast<Eigen::Index>(i)).data();
+                const float own = qn[static_cast<Eigen::Index>(i)];
                 for (Eigen::Index j = 0; j < nr; ++j) {
-                    const double v = col[j];
+                    const double v = static_cast<double>(own + rn[j] - 2.0f * col[j]);
                     if (v > st.worst + st.margin)
                         continue;
                     const std::int32_t row = static_cast<std::int32_t>(r0 + j);
