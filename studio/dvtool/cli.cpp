@@ -1,5 +1,9 @@
 #include "cli.h"
 
+#include "dv/core/error.h"
+#include "dv/plugin/qtconvert.h"
+#include "dv/store/project.h"
+
 #include <QElapsedTimer>
 
 #include <atomic>
@@ -294,6 +298,16 @@ int Cli::run(const QStringList &arguments)
     if (inv.wasInterrupted())
         return Interrupted;
     return code;
+}
+
+std::unique_ptr<dv::Project> openProject(Invocation &inv, dv::OpenMode mode, int *code)
+{
+    try {
+        return dv::Project::open(dv::toPath(inv.args().at(0)), mode);
+    } catch (const dv::Error &e) {
+        *code = inv.fail(dv::toQString(e.what()));
+        return nullptr;
+    }
 }
 
 } // namespace dvtool

@@ -15,9 +15,11 @@
 #include <QTextStream>
 
 #include <functional>
+#include <memory>
 
 namespace dv {
 class Project;
+enum class OpenMode;
 }
 
 namespace dvtool {
@@ -124,5 +126,9 @@ void registerDiscoverCommands(Cli &cli);
 
 QList<Option> newFromSampleOptions();
 int generateSampleIntoProject(Invocation &inv, dv::Project &project);
+
+// Opens the project named by the first argument; on failure reports it (the exit code in
+// *code) and returns null.
+std::unique_ptr<dv::Project> openProject(Invocation &inv, dv::OpenMode mode, int *code);
 
 } // namespace dvtool

@@ -21,16 +21,6 @@ namespace dvtool {
 
 namespace {
 
-std::unique_ptr<dv::Project> openProject(Invocation &inv, dv::OpenMode mode, int *code)
-{
-    try {
-        return dv::Project::open(dv::toPath(inv.args().at(0)), mode);
-    } catch (const dv::Error &e) {
-        *code = inv.fail(dv::toQString(e.what()));
-        return nullptr;
-    }
-}
-
 bool positiveInt(Invocation &inv, const QString &option, int fallback, int *value, int *code)
 {
     if (!inv.isSet(option)) {

@@ -22,16 +22,6 @@ namespace dvtool {
 
 namespace {
 
-std::unique_ptr<dv::Project> openProject(Invocation &inv, dv::OpenMode mode, int *code)
-{
-    try {
-        return dv::Project::open(dv::toPath(inv.args().at(0)), mode);
-    } catch (const dv::Error &e) {
-        *code = inv.fail(dv::toQString(e.what()));
-        return nullptr;
-    }
-}
-
 bool wholeNumber(Invocation &inv, const QString &option, int minimum, int *value, int *code)
 {
     if (!inv.isSet(option))
