@@ -9,6 +9,9 @@ find_package(ZLIB REQUIRED)
 find_package(METIS 5 REQUIRED) # cmake/FindMETIS.cmake: Debian ships no CMake config for it
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil libswresample)
+# OpenBLAS (libopenblas-dev): runtime-dispatched SIMD kernels for the visemes module's
+# distance products (src/visemes/blas.h says why not Eigen's).
+pkg_check_modules(OPENBLAS REQUIRED IMPORTED_TARGET openblas)
 
 # Text data built into the engine: the sample corpus's sentences and Festival's labels of
 # them. They live in tests/data/sample/ because they are also what the tests read.
@@ -103,11 +106,11 @@ dv_add_engine_module(gestures
 # plain arrays, so it does not depend on the gestures module. The visemes store keeps the
 # model's versions in the project (core store).
 dv_add_engine_module(visemes
-  SOURCES src/visemes/blockdistance.h src/visemes/features.cpp src/visemes/graphpartition.cpp
+  SOURCES src/visemes/blas.cpp src/visemes/blas.h src/visemes/blockdistance.h src/visemes/features.cpp src/visemes/graphpartition.cpp
           src/visemes/kmeans.cpp src/visemes/knee.cpp src/visemes/knngraph.cpp src/visemes/medoids.cpp
           src/visemes/sweep.cpp src/visemes/visememodel.cpp src/visemes/visemestore.cpp
   USES core store
-  PRIVATE_LIBS Eigen3::Eigen METIS::METIS)
+  PRIVATE_LIBS Eigen3::Eigen METIS::METIS PkgConfig::OPENBLAS)
 
 # The steps that join modules (annotate, build, track, and later discover and
 # synthesise), so that no module reaches sideways into another.

@@ -14,7 +14,7 @@ PACKAGES="
   qt6-multimedia-dev qt6-charts-dev qt6-svg-dev libqt6opengl6-dev libqt6svg6
   qt6-translations-l10n qt6-qpa-plugins libgl-dev
   libvtk9-dev
-  libopencv-dev libeigen3-dev libceres-dev libsqlite3-dev libmetis-dev zlib1g-dev
+  libopencv-dev libeigen3-dev libceres-dev libsqlite3-dev libmetis-dev libopenblas-dev zlib1g-dev
   libavformat-dev libavcodec-dev libavutil-dev libswresample-dev
   festival festvox-kallpc16k festlex-cmu
   libbenchmark-dev libgtest-dev

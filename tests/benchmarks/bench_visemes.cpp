@@ -8,7 +8,8 @@
 //   DV_BENCH_ROWS=200000 bench_visemes --benchmark_filter=Knn
 //
 // BM_KnnGraph: exact 10-NN (and the 50-NN list a sweep keeps for Dn) over all rows, 2 threads.
-// BM_MetisCluster: one METIS k-way partition of the 10-NN similarity graph into 150 parts.
+// BM_MetisCluster: one METIS k-way partition of the 10-NN similarity graph into 40, 150 and 600
+// parts.
 // BM_KMeans: greedy k-means++ with k = 150, 2 threads.
 // BM_Sweep: the graph method for k = 40, 45, ..., 600: METIS, medoids, Dm and Dn per k
 // (DV_BENCH_SWEEP=first:last:step for another range), each k's time printed.
@@ -92,7 +93,7 @@ void BM_MetisCluster(benchmark::State &state)
 {
     const SimilarityGraph &g = graph();
     GraphClusterOptions o;
-    o.clusters = 150;
+    o.clusters = static_cast<int>(state.range(0));
     for (auto _ : state)
         benchmark::DoNotOptimize(partitionGraph(g, o));
     label(state);
@@ -147,7 +148,7 @@ void BM_Sweep(benchmark::State &state)
 }
 
 BENCHMARK(BM_KnnGraph)->Arg(10)->Arg(50)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
-BENCHMARK(BM_MetisCluster)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+BENCHMARK(BM_MetisCluster)->Arg(40)->Arg(150)->Arg(600)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 BENCHMARK(BM_Medoids)->Arg(40)->Arg(150)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 BENCHMARK(BM_KMeans)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 BENCHMARK(BM_Sweep)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();

@@ -32,3 +32,4 @@ dv_add_engine_test(test_gestures SOURCES gestures/test_segmentation.cpp gestures
 dv_add_engine_test(test_visemes SOURCES visemes/test_clustering.cpp visemes/test_knee.cpp visemes/test_visememodel.cpp visemes/test_visemestore.cpp
                    LABELS visemes)
 target_link_libraries(test_visemes PRIVATE ZLIB::ZLIB) # re-checksums a hand-damaged archive
+target_include_directories(test_visemes PRIVATE ${PROJECT_SOURCE_DIR}/engine/src/visemes) # white-box: metisprocess.h

@@ -1,8 +1,11 @@
 #pragma once
 // Eigen helpers shared by the kNN search, k-means, medoids and Dn: squared Euclidean
-// distances between blocks of rows as ||a||^2 + ||b||^2 - 2 a.b, one GEMM per block pair.
+// distances between blocks of rows as ||a||^2 + ||b||^2 - 2 a.b, one GEMM per block pair
+// (OpenBLAS, blas.h).
 
 #include <dv/visemes/features.h>
+
+#include "blas.h"
 
 #include <Eigen/Dense>
 
@@ -23,7 +26,10 @@ inline void squaredDistances(const Eigen::Ref<const RowMatrix> &a, const Eigen::
                              const Eigen::Ref<const RowMatrix> &b, const Eigen::Ref<const Eigen::VectorXd> &bNorms,
                              Eigen::MatrixXd &out)
 {
-    out.noalias() = -2.0 * a * b.transpose();
+    out.resize(a.rows(), b.rows());
+    gemmABt(static_cast<int>(a.rows()), static_cast<int>(b.rows()), static_cast<int>(a.cols()), -2.0, a.data(),
+            static_cast<int>(a.outerStride()), b.data(), static_cast<int>(b.outerStride()), out.data(),
+            static_cast<int>(out.rows()));
     out.colwise() += aNorms;
     out.rowwise() += bNorms.transpose();
     out = out.cwiseMax(0.0);

@@ -1,5 +1,6 @@
 #include <dv/visemes/knngraph.h>
 
+#include "blas.h"
 #include "blockdistance.h"
 
 #include <dv/core/error.h>
@@ -117,7 +118,10 @@ void searchKnn(FeatureView features, const KnnOptions &options, KnnGraph &g, con
             Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> dot; // reference x query
             for (Eigen::Index r0 = 0; r0 < rows && !stop; r0 += rb) {
                 const Eigen::Index nr = std::min(rb, rows - r0);
-                dot.noalias() = y.middleRows(r0, nr) * y.middleRows(q0, nq).transpose();
+                dot.resize(nr, nq);
+                detail::gemmABt(static_cast<int>(nr), static_cast<int>(nq), static_cast<int>(dims), Scalar(1),
+                                y.row(r0).data(), static_cast<int>(y.cols()), y.row(q0).data(),
+                                static_cast<int>(y.cols()), dot.data(), static_cast<int>(nr));
                 const Scalar *rn = norms.data() + r0;
                 for (Eigen::Index i = 0; i < nq; ++i) {
                     Candidates &c = cand[static_cast<std::size_t>(i)];

@@ -3,6 +3,7 @@
 
 #include <dv/visemes/evaluation.h>
 
+#include "blas.h"
 #include "blockdistance.h"
 #include "nearestforeign.h"
 
@@ -255,7 +256,10 @@ std::vector<double> nearestForeign(FeatureView features, const std::vector<const
         Eigen::MatrixXf dot; // reference x query: a query's products are contiguous
         for (Eigen::Index r0 = 0; r0 < rows; r0 += kReference) {
             const Eigen::Index nr = std::min(kReference, rows - r0);
-            dot.noalias() = y.middleRows(r0, nr) * qm.transpose();
+            dot.resize(nr, qm.rows());
+            gemmABt(static_cast<int>(nr), static_cast<int>(qm.rows()), static_cast<int>(y.cols()), 1.0f,
+                    y.row(r0).data(), static_cast<int>(y.cols()), qm.data(), static_cast<int>(qm.cols()), dot.data(),
+                    static_cast<int>(nr));
             const float *rn = norms.data() + r0;
             for (std::size_t i = 0; i < ng; ++i) {
                 State &st = state[i];

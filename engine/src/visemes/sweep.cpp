@@ -3,6 +3,7 @@
 
 #include <dv/visemes/evaluation.h>
 
+#include "metisprocess.h"
 #include "nearestforeign.h"
 
 #include <dv/core/error.h>
@@ -12,6 +13,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <thread>
 
 namespace dv::visemes {
 
@@ -86,24 +88,28 @@ SweepResult sweepClusterCounts(FeatureView features, const SweepOptions &options
         graph = similarityGraph(neighbours, sim);
 
     const auto start = std::chrono::steady_clock::now();
-    // Each k on one thread; the values of k spread over the threads (the METIS calls
-    // themselves take turns, see partitionGraph; medoids and Dm overlap). Dn is read from
+    // Each k on one thread; the values of k spread over the threads (with METIS in a child
+    // process per call, see metisprocess.h). Dn is read from
     // the neighbour list where it can be; the rows whose list holds no other cluster are
     // searched afterwards for all k in one pass. (A search per k costs N^2 D each time, and
     // when clusters hold more than dnNeighbours close gestures most rows need one at small
     // k: at N = 20,000 that made the sweep take hours.)
     std::vector<std::vector<std::int32_t>> labelsOf(result.points.size()); // kept for k with searches
     std::vector<std::vector<std::int32_t>> searchOf(result.points.size());
+    const int threads = options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     parallelFor(
-        result.points.size(), options.threads,
-        [&](std::size_t p, const std::atomic<bool> &) {
+        result.points.size(), threads,
+        [&](std::size_t p, const std::atomic<bool> &stop) {
             const auto t0 = std::chrono::steady_clock::now();
             SweepPoint &pt = result.points[p];
             Clustering c;
             if (options.method == ClusterMethod::Graph) {
                 GraphClusterOptions g = options.graph;
                 g.clusters = pt.k;
-                c = partitionGraph(graph, g);
+                // On several threads each METIS call runs in a child process of its own
+                // (METIS's calls must otherwise take turns, see metisprocess.h); the same
+                // partitions either way.
+                c = threads > 1 ? detail::partitionGraphInChild(graph, g, &stop) : partitionGraph(graph, g);
             } else {
                 KMeansOptions m = options.kmeans;
                 m.clusters = pt.k;

@@ -1,6 +1,7 @@
 // The kNN similarity graph, METIS graph clustering, k-means++, medoids and Dm / Dn, each
 // against an independent brute-force computation or synthetic data with known labels.
 
+#include "metisprocess.h"
 #include "visemetestdata.h"
 
 #include <dv/core/error.h>
@@ -202,6 +203,47 @@ TEST(GraphClustering, ConcurrentPartitionsEqualSerialOnes)
         for (std::size_t p = 0; p < ks.size(); ++p)
             EXPECT_EQ(concurrent[p], serial[p]) << "k = " << ks[p] << ", round " << round;
     }
+}
+
+TEST(GraphClustering, ChildProcessesGiveTheInProcessPartitions)
+{
+    // The sweep runs METIS for several k at once, each call in a forked child
+    // (metisprocess.h): concurrently, the partitions must equal the serial in-process ones.
+    const auto b = dvtest::makeBlobs(60, 40, 20, 1.0, 5);
+    const auto graph = similarityGraph(buildKnnGraph(b.view(), {}), {});
+    std::vector<int> ks;
+    for (int k = 20; k <= 100; k += 10)
+        ks.push_back(k);
+    std::vector<dv::visemes::Clustering> serial(ks.size()), child(ks.size());
+    for (std::size_t p = 0; p < ks.size(); ++p) {
+        GraphClusterOptions go;
+        go.clusters = ks[p];
+        serial[p] = partitionGraph(graph, go);
+    }
+    dv::parallelFor(ks.size(), 2, [&](std::size_t p, const std::atomic<bool> &stop) {
+        GraphClusterOptions go;
+        go.clusters = ks[p];
+        child[p] = dv::visemes::detail::partitionGraphInChild(graph, go, &stop);
+    });
+    for (std::size_t p = 0; p < ks.size(); ++p) {
+        EXPECT_EQ(child[p].labels, serial[p].labels) << "k = " << ks[p];
+        EXPECT_EQ(child[p].edgeCut, serial[p].edgeCut) << "k = " << ks[p];
+        EXPECT_EQ(child[p].method, "metis-kway");
+    }
+    // Errors come back as from partitionGraph.
+    GraphClusterOptions tooMany;
+    tooMany.clusters = static_cast<int>(graph.vertices()) + 1;
+    EXPECT_THROW(dv::visemes::detail::partitionGraphInChild(graph, tooMany), dv::Error);
+}
+
+TEST(GraphClustering, StoppingKillsTheMetisProcess)
+{
+    const auto b = dvtest::makeBlobs(60, 40, 20, 1.0, 5);
+    const auto graph = similarityGraph(buildKnnGraph(b.view(), {}), {});
+    GraphClusterOptions go;
+    go.clusters = 50;
+    const std::atomic<bool> stop{true};
+    EXPECT_THROW(dv::visemes::detail::partitionGraphInChild(graph, go, &stop), dv::Cancelled);
 }
 
 TEST(GraphClustering, RefusesMoreClustersThanGestures)
