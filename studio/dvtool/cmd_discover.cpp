@@ -101,6 +101,19 @@ bool methodOption(Invocation &inv, dv::visemes::ClusterMethod *m, int *code)
     return true;
 }
 
+// --imbalance for the graph method.
+bool graphOption(Invocation &inv, dv::visemes::GraphClusterOptions *o, int *code)
+{
+    if (inv.isSet(QStringLiteral("imbalance")) && !inv.number(QStringLiteral("imbalance"), &o->imbalance, code))
+        return false;
+    std::string why;
+    if (!o->isValid(&why)) {
+        *code = inv.usageError(dv::toQString(why));
+        return false;
+    }
+    return true;
+}
+
 // "40:600:5" -> first, last, step.
 bool sweepRange(Invocation &inv, const QString &text, dv::visemes::SweepOptions *o, int *code)
 {
@@ -302,6 +315,8 @@ int runCluster(Invocation &inv)
         return inv.usageError(Tr::tr("give either --k K or --sweep FIRST:LAST:STEP"));
     dv::visemes::SweepOptions so;
     so.method = method;
+    if (!graphOption(inv, &so.graph, &code))
+        return code;
     int k = 0;
     if (sweep ? !sweepRange(inv, inv.value(QStringLiteral("sweep")), &so, &code)
               : !wholeNumber(inv, QStringLiteral("k"), 2, &k, &code))
@@ -322,6 +337,7 @@ int runCluster(Invocation &inv)
         } else {
             dv::pipeline::ClusterProjectOptions co;
             co.method = method;
+            co.graph = so.graph;
             co.run = run;
             co.store = true;
             const auto s = dv::pipeline::clusterProject(*project, k, co, inv.progress());
@@ -339,7 +355,7 @@ int runDiscover(Invocation &inv)
     dv::pipeline::SuperFeatureOptions sfo;
     dv::visemes::SweepOptions so;
     if (!segmentOptions(inv, &seg, &code) || !superFeatureOptions(inv, &sfo, &code)
-        || !methodOption(inv, &so.method, &code)
+        || !methodOption(inv, &so.method, &code) || !graphOption(inv, &so.graph, &code)
         || !sweepRange(inv, inv.value(QStringLiteral("sweep"), QStringLiteral("40:600:5")), &so, &code))
         return code;
     auto project = openProject(inv, dv::OpenMode::ReadWrite, &code);
@@ -372,6 +388,7 @@ int runDiscover(Invocation &inv)
             return int(Failure);
         dv::pipeline::ClusterProjectOptions co;
         co.method = so.method;
+        co.graph = so.graph;
         co.run = s.run;
         co.store = true;
         const auto c = dv::pipeline::clusterProject(*project, w.sweep.kneeK, co, inv.progress());
@@ -511,6 +528,13 @@ Option methodOptionHelp()
             Tr::tr("'graph' (kNN graph + METIS, default) or 'kmeans' (k-means++)")};
 }
 
+Option imbalanceOptionHelp()
+{
+    return {QStringLiteral("imbalance"), QChar(), QStringLiteral("X"),
+            Tr::tr("Graph method: the largest viseme may hold X times the mean size (default %1)")
+                .arg(dv::visemes::GraphClusterOptions{}.imbalance)};
+}
+
 } // namespace
 
 void registerDiscoverCommands(Cli &cli)
@@ -544,6 +568,7 @@ void registerDiscoverCommands(Cli &cli)
               pngOptionHelp(),
               svgOptionHelp(),
               methodOptionHelp(),
+              imbalanceOptionHelp(),
               runOptionHelp()},
              1,
              1,
@@ -560,7 +585,7 @@ void registerDiscoverCommands(Cli &cli)
              1,
              runVisemes});
     QList<Option> dOptions = segmentOptionList();
-    dOptions << superFeatureOptionList() << methodOptionHelp() << pngOptionHelp() << svgOptionHelp()
+    dOptions << superFeatureOptionList() << methodOptionHelp() << imbalanceOptionHelp() << pngOptionHelp() << svgOptionHelp()
              << Option{QStringLiteral("sweep"), QChar(), QStringLiteral("FIRST:LAST:STEP"),
                        Tr::tr("The sweep's range (default 40:600:5, ended below the gesture count)")};
     cli.add({QStringLiteral("discover"),

@@ -1,6 +1,7 @@
 # Benchmarks: Google Benchmark programs that print timings with their input sizes. They are
 # not tests (CTest does not run them); run them by hand, e.g. build/dev/bin/bench_io.
 find_package(benchmark REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 function(dv_add_benchmark name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
@@ -17,3 +18,5 @@ dv_add_benchmark(bench_aam SOURCES bench_aam.cpp)
 dv_add_benchmark(bench_gestures SOURCES bench_gestures.cpp)
 
 dv_add_benchmark(bench_visemes SOURCES bench_visemes.cpp)
+# A plain program, not Google Benchmark: the stages depend on each other (see its header).
+dv_add_benchmark(bench_discovery SOURCES bench_discovery.cpp LIBS Eigen3::Eigen)

@@ -33,8 +33,14 @@ struct GraphClusterOptions
     // METIS_PartGraphKway (multilevel k-way, the default) or METIS_PartGraphRecursive.
     bool recursive = false;
     // Load imbalance allowed: the largest part may weigh `imbalance` times the mean
-    // (METIS_OPTION_UFACTOR = 1000 (imbalance - 1)). 1.03 is METIS's own k-way default.
-    double imbalance = 1.03;
+    // (METIS_OPTION_UFACTOR = 1000 (imbalance - 1)). METIS's own k-way default, 1.03,
+    // forces visemes of nearly equal size, which speech does not have (some gestures are
+    // far more common than others): on the 300-sentence sample corpus Dm then saw-toothed
+    // over k (its total variation was 20 times its range over the paper's sweep, and the
+    // knee fell wherever a tooth did). 1.5 gave the smoothest Dm of 1.03, 1.2, 1.5, 2 and 3
+    // (total variation 1.2 times the range); 3 lets min-cut split off small pieces and
+    // merged Gaussian blobs that 1.5 keeps apart (tests/engine/visemes, calibration seeds).
+    double imbalance = 1.5;
     // METIS_OPTION_NCUTS: partitions computed, the best kept.
     int cuts = 1;
     // METIS_OPTION_SEED: same seed and graph, same partition.
