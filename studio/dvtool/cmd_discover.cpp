@@ -10,6 +10,7 @@
 #include "dv/visemes/visemestore.h"
 
 #include <QFile>
+#include <QFontMetricsF>
 #include <QImage>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -194,8 +195,8 @@ QString sweepSvg(const dv::visemes::SweepResult &r)
     return s;
 }
 
-// PNG: the same plot without text (dvtool has no GUI application, so no fonts); the SVG
-// has the labels.
+// PNG: the same plot as the SVG, drawn with QPainter (dvtool runs a QGuiApplication on the
+// offscreen platform for the fonts).
 QImage sweepPng(const dv::visemes::SweepResult &r)
 {
     const PlotGeometry g = plotGeometry(r);
@@ -203,15 +204,27 @@ QImage sweepPng(const dv::visemes::SweepResult &r)
     img.fill(Qt::white);
     QPainter p(&img);
     p.setRenderHint(QPainter::Antialiasing);
+    QFont font = p.font();
+    font.setPixelSize(12);
+    p.setFont(font);
+    const QFontMetricsF fm(font);
     p.setPen(QPen(Qt::black, 1));
-    p.drawLine(QPointF(g.x(g.kMin), g.y(1)), QPointF(g.x(g.kMin), g.y(0)));
-    p.drawLine(QPointF(g.x(g.kMin), g.y(0)), QPointF(g.x(g.kMax), g.y(0)));
+    const double x0 = g.x(g.kMin), x1 = g.x(g.kMax), y0 = g.y(0), y1 = g.y(1);
+    p.drawLine(QPointF(x0, y1), QPointF(x0, y0));
+    p.drawLine(QPointF(x0, y0), QPointF(x1, y0));
     for (int i = 0; i <= 4; ++i) {
-        p.drawLine(QPointF(g.x(g.kMin) - 5, g.y(i / 4.0)), QPointF(g.x(g.kMin), g.y(i / 4.0)));
+        const double v = i / 4.0;
+        p.drawLine(QPointF(x0 - 5, g.y(v)), QPointF(x0, g.y(v)));
+        const QString vl = QString::number(v);
+        p.drawText(QPointF(x0 - 8 - fm.horizontalAdvance(vl), g.y(v) + 4), vl);
         const double k = g.kMin + (g.kMax - g.kMin) * i / 4.0;
-        p.drawLine(QPointF(g.x(k), g.y(0)), QPointF(g.x(k), g.y(0) + 5));
+        p.drawLine(QPointF(g.x(k), y0), QPointF(g.x(k), y0 + 5));
+        const QString kl = QString::number(qRound(k));
+        p.drawText(QPointF(g.x(k) - fm.horizontalAdvance(kl) / 2, y0 + 18), kl);
     }
-    const auto curve = [&](double dv::visemes::SweepPoint::*v, QColor colour) {
+    const QString axis = Tr::tr("number of visemes k");
+    p.drawText(QPointF((x0 + x1) / 2 - fm.horizontalAdvance(axis) / 2, g.kHeight - 10), axis);
+    const auto curve = [&](double dv::visemes::SweepPoint::*v, QColor colour, const QString &name, int row) {
         QPainterPath path;
         for (std::size_t i = 0; i < r.points.size(); ++i) {
             const QPointF pt(g.x(r.points[i].k), g.y(r.points[i].*v));
@@ -222,11 +235,14 @@ QImage sweepPng(const dv::visemes::SweepResult &r)
         }
         p.setPen(QPen(colour, 2));
         p.drawPath(path);
+        p.drawText(QPointF(x1 - 120, g.kTop + 14 * row), name);
     };
-    curve(&dv::visemes::SweepPoint::dmScaled, QColor(0x1f, 0x77, 0xb4));
-    curve(&dv::visemes::SweepPoint::dnScaled, QColor(0xd6, 0x27, 0x28));
+    curve(&dv::visemes::SweepPoint::dmScaled, QColor(0x1f, 0x77, 0xb4), Tr::tr("Dm (own median)"), 1);
+    curve(&dv::visemes::SweepPoint::dnScaled, QColor(0xd6, 0x27, 0x28), Tr::tr("Dn (nearest other)"), 2);
     p.setPen(QPen(Qt::gray, 1, Qt::DashLine));
-    p.drawLine(QPointF(g.x(r.kneeK), g.y(1)), QPointF(g.x(r.kneeK), g.y(0)));
+    p.drawLine(QPointF(g.x(r.kneeK), y1), QPointF(g.x(r.kneeK), y0));
+    p.setPen(Qt::black);
+    p.drawText(QPointF(g.x(r.kneeK) + 4, y1 + 12), Tr::tr("knee k = %1").arg(r.kneeK));
     p.end();
     return img;
 }

@@ -3,11 +3,15 @@
 #include "appsupport.h"
 #include "cli.h"
 
-#include <QCoreApplication>
+#include <QGuiApplication>
 
 int main(int argc, char *argv[])
 {
-    QCoreApplication app(argc, argv);
+    // A GUI application on the offscreen platform: dvtool never opens a window, but the
+    // plots it writes (cluster --sweep --png) need fonts, which only a QGuiApplication has.
+    // Offscreen works with no display at all.
+    qputenv("QT_QPA_PLATFORM", "offscreen");
+    QGuiApplication app(argc, argv);
     dv::setApplicationIdentity(app, QStringLiteral("dvtool"));
     dv::installTranslators(app);
     dvtool::Cli cli;
