@@ -385,9 +385,13 @@ int runDiscover(Invocation &inv)
         const auto f = dv::pipeline::superFeaturesForProject(*project, sfo, inv.progress());
         inv.endProgress();
         inv.out() << Tr::tr("Super-features: %1").arg(dv::toQString(f.briefReport())) << Qt::endl;
-        // A small corpus has fewer gestures than the paper's sweep reaches: end it below them.
-        if (std::int64_t(so.last) >= f.gestures) {
-            const int last = so.first + (int(f.gestures - 1) - so.first) / so.step * so.step;
+        // A small corpus has too few gestures for the paper's sweep (200,000 gestures, at
+        // least 333 per viseme on average at k = 600): unless the range was given, end the
+        // sweep where a viseme would hold 4 gestures on average, since Dm and Dn of visemes
+        // of one or two gestures say nothing.
+        const std::int64_t most = inv.isSet(QStringLiteral("sweep")) ? f.gestures - 1 : f.gestures / 4;
+        if (std::int64_t(so.last) > most) {
+            const int last = so.first + (int(most) - so.first) / so.step * so.step;
             if (last < so.first + 2 * so.step)
                 throw dv::Error("the project has " + std::to_string(f.gestures)
                                 + " gestures, too few for a sweep from k = " + std::to_string(so.first)
@@ -603,7 +607,7 @@ void registerDiscoverCommands(Cli &cli)
     QList<Option> dOptions = segmentOptionList();
     dOptions << superFeatureOptionList() << methodOptionHelp() << imbalanceOptionHelp() << pngOptionHelp() << svgOptionHelp()
              << Option{QStringLiteral("sweep"), QChar(), QStringLiteral("FIRST:LAST:STEP"),
-                       Tr::tr("The sweep's range (default 40:600:5, ended below the gesture count)")};
+                       Tr::tr("The sweep's range (default 40:600:5, ended at a quarter of the gesture count)")};
     cli.add({QStringLiteral("discover"),
              Tr::tr("Segment, compute super-features, sweep k and cluster at the knee, in one go"),
              QStringLiteral("PROJECT"),

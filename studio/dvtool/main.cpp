@@ -5,13 +5,21 @@
 
 #include <QGuiApplication>
 
+#include <memory>
+
 int main(int argc, char *argv[])
 {
-    // A GUI application on the offscreen platform: dvtool never opens a window, but the
-    // plots it writes (cluster --sweep --png) need fonts, which only a QGuiApplication has.
-    // Offscreen works with no display at all.
-    qputenv("QT_QPA_PLATFORM", "offscreen");
-    QGuiApplication app(argc, argv);
+    // The plots dvtool writes (cluster --sweep --png) need fonts, which only a
+    // QGuiApplication has: for those, one on the offscreen platform, which needs no display.
+    // Everything else runs in a plain QCoreApplication.
+    bool png = false;
+    for (int i = 1; i < argc; ++i)
+        png = png || qstrcmp(argv[i], "--png") == 0 || qstrncmp(argv[i], "--png=", 6) == 0;
+    if (png)
+        qputenv("QT_QPA_PLATFORM", "offscreen");
+    std::unique_ptr<QCoreApplication> application(png ? new QGuiApplication(argc, argv)
+                                                      : new QCoreApplication(argc, argv));
+    QCoreApplication &app = *application;
     dv::setApplicationIdentity(app, QStringLiteral("dvtool"));
     dv::installTranslators(app);
     dvtool::Cli cli;
