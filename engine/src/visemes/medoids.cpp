@@ -14,6 +14,8 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <random>
+#include <tuple>
 
 namespace dv::visemes {
 
@@ -109,27 +111,49 @@ std::vector<std::int32_t> clusterMedoids(FeatureView features, const Clustering 
     return medoid;
 }
 
-ClusterQuality clusterQuality(FeatureView features, const std::vector<std::int32_t> &labels,
-                              const std::vector<std::int32_t> &medoids, const KnnGraph *neighbours, int threads)
+std::vector<std::int32_t> dnSampleRows(std::size_t rows, std::size_t sample)
 {
-    detail::ListedQuality listed = detail::listedQuality(features, labels, medoids, neighbours);
+    std::vector<std::int32_t> all(rows);
+    std::iota(all.begin(), all.end(), 0);
+    if (sample == 0 || sample >= rows)
+        return all;
+    // Partial Fisher-Yates with a fixed generator (std::mt19937_64's sequence is fixed by
+    // the standard; the bounded draw is done here, not by a library distribution).
+    std::mt19937_64 rng(2012);
+    for (std::size_t i = 0; i < sample; ++i) {
+        const std::size_t j = i + static_cast<std::size_t>(rng() % (rows - i));
+        std::swap(all[i], all[j]);
+    }
+    all.resize(sample);
+    std::sort(all.begin(), all.end());
+    return all;
+}
+
+ClusterQuality clusterQuality(FeatureView features, const std::vector<std::int32_t> &labels,
+                              const std::vector<std::int32_t> &medoids, const KnnGraph *neighbours, int threads,
+                              std::size_t dnSample)
+{
+    const std::vector<std::int32_t> rows = dnSampleRows(features.rows, dnSample);
+    detail::ListedQuality listed = detail::listedQuality(features, labels, medoids, neighbours, rows);
     ClusterQuality q;
     q.dm = listed.dm;
     q.dn = listed.dn;
+    q.dnRows = rows.size();
     q.dnFullSearches = listed.search.size();
-    if (listed.search.empty())
+    if (std::isnan(q.dn))
         return q;
-    // The others are searched exactly.
+    // The rows the list does not answer are searched exactly.
     std::vector<std::pair<std::int32_t, std::int32_t>> search;
     for (std::int32_t row : listed.search)
         search.emplace_back(row, 0);
     const std::vector<double> found = detail::nearestForeign(features, {labels.data()}, search, threads);
-    std::vector<double> nearest(features.rows);
-    for (std::size_t i = 0; i < features.rows; ++i)
-        nearest[i] = neighbours ? detail::listedForeign(*neighbours, labels.data(), i) : -1;
-    for (std::size_t s = 0; s < search.size(); ++s)
-        nearest[search[s].first] = found[s];
-    q.dn = detail::meanOf(nearest);
+    std::vector<double> &nearest = listed.nearest;
+    std::size_t s = 0;
+    for (std::size_t r = 0; r < rows.size() && s < search.size(); ++r) {
+        if (search[s].first == rows[r])
+            nearest[r] = found[s++];
+    }
+    std::tie(q.dn, q.dnStandardError) = detail::dnEstimate(nearest, features.rows);
     return q;
 }
 
@@ -140,8 +164,23 @@ double meanOf(const std::vector<double> &v)
     return std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
 }
 
+std::pair<double, double> dnEstimate(const std::vector<double> &nearest, std::size_t population)
+{
+    const double mean = meanOf(nearest);
+    const std::size_t s = nearest.size();
+    if (s >= population || s < 2)
+        return {mean, 0.0};
+    double ss = 0;
+    for (double v : nearest)
+        ss += (v - mean) * (v - mean);
+    const double variance = ss / static_cast<double>(s - 1);
+    const double fpc = 1.0 - static_cast<double>(s) / static_cast<double>(population);
+    return {mean, std::sqrt(variance / static_cast<double>(s) * fpc)};
+}
+
 ListedQuality listedQuality(FeatureView features, const std::vector<std::int32_t> &labels,
-                            const std::vector<std::int32_t> &medoids, const KnnGraph *neighbours)
+                            const std::vector<std::int32_t> &medoids, const KnnGraph *neighbours,
+                            const std::vector<std::int32_t> &dnRows)
 {
     checkFeatures(features);
     const std::size_t n = features.rows, d = features.cols;
@@ -166,14 +205,17 @@ ListedQuality listedQuality(FeatureView features, const std::vector<std::int32_t
     }
     // The first listed neighbour with another label is the nearest foreign gesture (the
     // list is sorted by distance).
-    std::vector<double> nearest(n, -1);
-    for (std::size_t i = 0; i < n; ++i) {
-        nearest[i] = neighbours ? listedForeign(*neighbours, labels.data(), i) : -1;
-        if (nearest[i] < 0)
+    const std::size_t rows = dnRows.empty() ? n : dnRows.size();
+    std::vector<double> nearest(rows, -1);
+    for (std::size_t r = 0; r < rows; ++r) {
+        const std::size_t i = dnRows.empty() ? r : static_cast<std::size_t>(dnRows[r]);
+        nearest[r] = neighbours ? listedForeign(*neighbours, labels.data(), i) : -1;
+        if (nearest[r] < 0)
             q.search.push_back(static_cast<std::int32_t>(i));
     }
     if (q.search.empty())
         q.dn = meanOf(nearest);
+    q.nearest = std::move(nearest);
     return q;
 }
 

@@ -17,16 +17,23 @@ namespace dv::visemes::detail {
 // the row's (the list is ascending, so it is the nearest foreign gesture), or -1 if none.
 double listedForeign(const KnnGraph &neighbours, const std::int32_t *labels, std::size_t row);
 
-// Dm, and Dn as far as the neighbour list (may be null) answers it: `search` holds, in
-// ascending order, the rows it does not answer; dn is their mean only when none remain,
-// NaN when all rows share one label (no other cluster to be near).
+// Dm over all rows, and Dn over `dnRows` (ascending; empty: all rows) as far as the
+// neighbour list (may be null) answers it: `search` holds, in ascending order, the rows
+// of dnRows it does not answer; dn is their mean only when none remain, NaN when all rows
+// share one label (no other cluster to be near).
 struct ListedQuality
 {
     double dm = 0, dn = 0;
     std::vector<std::int32_t> search;
+    std::vector<double> nearest; // per Dn row: the listed distance, or -1 for a row of search
 };
 ListedQuality listedQuality(FeatureView features, const std::vector<std::int32_t> &labels,
-                            const std::vector<std::int32_t> &medoids, const KnnGraph *neighbours);
+                            const std::vector<std::int32_t> &medoids, const KnnGraph *neighbours,
+                            const std::vector<std::int32_t> &dnRows = {});
+
+// Dn's mean over `nearest` (one value per Dn row) and its standard error as an estimate
+// of the mean over all `population` rows (0 when nearest covers them all).
+std::pair<double, double> dnEstimate(const std::vector<double> &nearest, std::size_t population);
 
 // The mean, summed in order.
 double meanOf(const std::vector<double> &v);

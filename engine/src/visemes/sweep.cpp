@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdio>
 #include <thread>
+#include <tuple>
 
 namespace dv::visemes {
 
@@ -96,6 +97,8 @@ SweepResult sweepClusterCounts(FeatureView features, const SweepOptions &options
     // k: at N = 20,000 that made the sweep take hours.)
     std::vector<std::vector<std::int32_t>> labelsOf(result.points.size()); // kept for k with searches
     std::vector<std::vector<std::int32_t>> searchOf(result.points.size());
+    std::vector<std::vector<double>> nearestOf(result.points.size()); // per Dn row, -1 where searched
+    const std::vector<std::int32_t> dnRows = dnSampleRows(n, options.dnSample);
     const int threads = options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     parallelFor(
         result.points.size(), threads,
@@ -117,15 +120,16 @@ SweepResult sweepClusterCounts(FeatureView features, const SweepOptions &options
                 c = kmeansPlusPlus(features, m);
             }
             const std::vector<std::int32_t> medoids = clusterMedoids(features, c, options.medoids);
-            const detail::ListedQuality q = detail::listedQuality(features, c.labels, medoids, &neighbours);
+            detail::ListedQuality q = detail::listedQuality(features, c.labels, medoids, &neighbours, dnRows);
             pt.dm = q.dm;
             pt.dnFullSearches = q.search.size();
             pt.edgeCut = c.edgeCut;
             if (q.search.empty()) {
-                pt.dn = q.dn;
+                std::tie(pt.dn, pt.dnStandardError) = detail::dnEstimate(q.nearest, n);
             } else {
                 searchOf[p] = q.search;
                 labelsOf[p] = std::move(c.labels);
+                nearestOf[p] = std::move(q.nearest);
             }
             pt.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         },
@@ -156,12 +160,14 @@ SweepResult sweepClusterCounts(FeatureView features, const SweepOptions &options
             foundOf[static_cast<std::size_t>(queries[q].second)].push_back(found[q]);
         for (std::size_t l = 0; l < labellings.size(); ++l) {
             const std::size_t p = pointOf[l];
-            std::vector<double> nearest(n);
-            for (std::size_t i = 0; i < n; ++i)
-                nearest[i] = detail::listedForeign(neighbours, labellings[l], i);
-            for (std::size_t s = 0; s < searchOf[p].size(); ++s)
-                nearest[searchOf[p][s]] = foundOf[l][s]; // searchOf is ascending, as are the queries of l
-            result.points[p].dn = detail::meanOf(nearest);
+            std::vector<double> &nearest = nearestOf[p];
+            // searchOf[p] and dnRows are both ascending, as are the queries of l.
+            std::size_t s = 0;
+            for (std::size_t r = 0; r < dnRows.size() && s < searchOf[p].size(); ++r) {
+                if (dnRows[r] == searchOf[p][s])
+                    nearest[r] = foundOf[l][s++];
+            }
+            std::tie(result.points[p].dn, result.points[p].dnStandardError) = detail::dnEstimate(nearest, n);
         }
     }
     result.sweepSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

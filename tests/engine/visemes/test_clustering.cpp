@@ -409,4 +409,53 @@ TEST(ClusterQuality, DmAndDnEqualANaiveComputation)
     EXPECT_LT(listed.dnFullSearches, f.rows);
 }
 
+TEST(ClusterQuality, SampledDnIsTheNaiveMeanOverTheSample)
+{
+    const auto b = dvtest::makeBlobs(4, 60, 6, 0.9, 41);
+    const FeatureView f = b.view();
+    Clustering c;
+    c.clusters = 4;
+    c.labels = b.truth;
+    const auto medoids = clusterMedoids(f, c);
+
+    const std::vector<std::int32_t> rows = dnSampleRows(f.rows, 50);
+    ASSERT_EQ(rows.size(), 50u);
+    EXPECT_TRUE(std::is_sorted(rows.begin(), rows.end()));
+    EXPECT_EQ(std::set<std::int32_t>(rows.begin(), rows.end()).size(), rows.size());
+    EXPECT_EQ(dnSampleRows(f.rows, 50), rows); // the same rows every time
+    EXPECT_EQ(dnSampleRows(f.rows, 0).size(), f.rows);
+    EXPECT_EQ(dnSampleRows(f.rows, f.rows + 5).size(), f.rows);
+
+    std::vector<double> nearest;
+    for (std::int32_t i : rows) {
+        double best = std::numeric_limits<double>::infinity();
+        for (std::size_t j = 0; j < f.rows; ++j) {
+            if (b.truth[j] != b.truth[static_cast<std::size_t>(i)])
+                best = std::min(best, directDistance(f, static_cast<std::size_t>(i), j));
+        }
+        nearest.push_back(best);
+    }
+    const double mean = std::accumulate(nearest.begin(), nearest.end(), 0.0) / 50.0;
+    double ss = 0;
+    for (double v : nearest)
+        ss += (v - mean) * (v - mean);
+    const double se = std::sqrt(ss / 49.0 / 50.0 * (1.0 - 50.0 / static_cast<double>(f.rows)));
+
+    KnnOptions ko;
+    ko.neighbours = 4;
+    const KnnGraph knn = buildKnnGraph(f, ko);
+    for (const KnnGraph *list : {static_cast<const KnnGraph *>(nullptr), &knn}) {
+        const ClusterQuality q = clusterQuality(f, b.truth, medoids, list, 2, 50);
+        EXPECT_NEAR(q.dn, mean, 1e-9 * mean);
+        EXPECT_NEAR(q.dnStandardError, se, 1e-9 * se);
+        EXPECT_EQ(q.dnRows, 50u);
+        EXPECT_LE(q.dnFullSearches, 50u);
+    }
+    // And it estimates the mean over all rows: within 3 standard errors of it.
+    const ClusterQuality all = clusterQuality(f, b.truth, medoids, &knn, 2);
+    EXPECT_EQ(all.dnRows, f.rows);
+    EXPECT_EQ(all.dnStandardError, 0.0);
+    EXPECT_NEAR(mean, all.dn, 3 * se);
+}
+
 } // namespace

@@ -131,4 +131,36 @@ TEST(Sweep, EachPointEqualsItsClusteringMeasuredAlone)
     EXPECT_GT(searched, 100u); // the shared search did serve several k
 }
 
+// With Dn over a sample of the gestures, each k's Dn is what one clustering measured
+// alone over the same sample gives, with its standard error.
+TEST(Sweep, SampledDnEqualsItsClusteringMeasuredAloneOnTheSameRows)
+{
+    const auto b = dvtest::makeBlobs(12, 30, 8, 1.2, 21);
+    SweepOptions o;
+    o.first = 2;
+    o.last = 30;
+    o.step = 4;
+    o.threads = 2;
+    o.knn.neighbours = 6;
+    o.dnNeighbours = 10;
+    o.dnSample = 100; // of 360 gestures
+    const SweepResult r = sweepClusterCounts(b.view(), o);
+    KnnOptions ko;
+    ko.neighbours = 10;
+    SimilarityOptions so;
+    so.neighbours = 6;
+    const SimilarityGraph graph = similarityGraph(buildKnnGraph(b.view(), ko), so);
+    for (const SweepPoint &p : r.points) {
+        GraphClusterOptions go;
+        go.clusters = p.k;
+        const Clustering c = partitionGraph(graph, go);
+        const ClusterQuality q = clusterQuality(b.view(), c.labels, clusterMedoids(b.view(), c), nullptr, 1, 100);
+        EXPECT_DOUBLE_EQ(p.dm, q.dm) << "k = " << p.k;
+        EXPECT_DOUBLE_EQ(p.dn, q.dn) << "k = " << p.k;
+        EXPECT_DOUBLE_EQ(p.dnStandardError, q.dnStandardError) << "k = " << p.k;
+        EXPECT_GT(p.dnStandardError, 0.0) << "k = " << p.k;
+        EXPECT_LE(p.dnFullSearches, 100u) << "k = " << p.k;
+    }
+}
+
 } // namespace

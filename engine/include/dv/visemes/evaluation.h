@@ -45,15 +45,28 @@ struct ClusterQuality
     // Gestures whose nearest foreign gesture was not in the neighbour list and needed a
     // full search.
     std::size_t dnFullSearches = 0;
+    // Gestures Dn was averaged over: all of them, or a sample (see dnSample); and the
+    // standard error of Dn as an estimate of the mean over all gestures (0 when exact).
+    std::size_t dnRows = 0;
+    double dnStandardError = 0;
 };
+
+// The rows Dn is averaged over: all N when `sample` is 0 or at least N, else `sample`
+// rows drawn uniformly without replacement (a fixed seed: the same N and sample give the
+// same rows), ascending. Dn is a mean over gestures, so a sample estimates it with a
+// standard error of sd / sqrt(sample) (times the finite-population factor); the exact
+// nearest-foreign search costs N D per sampled row, against N^2 D for all of them.
+std::vector<std::int32_t> dnSampleRows(std::size_t rows, std::size_t sample);
 
 // Dn is read from `neighbours` (a kNN graph of the same features, any length): the first
 // listed neighbour with another label is the nearest foreign gesture. Rows whose whole
 // list shares their label are searched exactly against every row (blocked GEMM). With
-// `neighbours` null every row is searched that way (N^2 D). Exact either way.
+// `neighbours` null every row is searched that way (N^2 D). Exact either way, over all
+// rows or, with `dnSample` > 0 and below N, over dnSampleRows(N, dnSample). Dm is always
+// over all rows.
 ClusterQuality clusterQuality(FeatureView features, const std::vector<std::int32_t> &labels,
                               const std::vector<std::int32_t> &medoids, const KnnGraph *neighbours = nullptr,
-                              int threads = 0);
+                              int threads = 0, std::size_t dnSample = 0);
 
 // Kneedle (Satopää, Albrecht, Irwin & Raghavan, "Finding a 'Kneedle' in a Haystack:
 // Detecting Knee Points in System Behavior", ICDCS Workshops 2011), offline: x and y are
@@ -89,6 +102,11 @@ struct SweepOptions
     // Neighbours kept for Dn (the list is searched once, for the graph too; at least
     // knn.neighbours). Longer lists mean fewer full searches at small k.
     int dnNeighbours = 50;
+    // Dn over at most this many gestures (dnSampleRows; 0: all). At the paper's 200,000
+    // gestures the exact search for all of them cost as much again as the kNN graph; over
+    // 20,000 the standard error is about 0.7% of Dn's spread over gestures, and the same
+    // rows serve every k, so the curve's shape is not blurred by sampling noise from k to k.
+    std::size_t dnSample = 20000;
     // Values of k run at once (each single-threaded inside; 0: one per core).
     int threads = 0;
 
@@ -101,6 +119,7 @@ struct SweepPoint
     double dm = 0, dn = 0;             // ClusterQuality, unscaled
     double dmScaled = 0, dnScaled = 0; // min-max scaled over the sweep to 0..1, as figure 5
     std::size_t dnFullSearches = 0;
+    double dnStandardError = 0; // 0 when Dn is over all gestures (see dnSample)
     std::int64_t edgeCut = -1;
     // Clustering, medoids, Dm and Dn from the neighbour list for this k (one thread); the
     // search for the rows the list does not answer is shared by all k (dnSearchSeconds).
