@@ -192,8 +192,9 @@ int main(int argc, char **argv)
     one.clusters = 150;
     const visemes::Clustering clustering = visemes::partitionGraph(graph, one);
     const std::vector<std::int32_t> medoids = visemes::clusterMedoids(view, clustering);
-    const visemes::ClusterQuality quality = visemes::clusterQuality(view, clustering.labels, medoids, &graphKnn);
-    std::snprintf(buf, sizeof buf, "k = 150: Dm %.4f, Dn %.4f (METIS, medoids, Dm, Dn)", quality.dm, quality.dn);
+    const visemes::ClusterQuality quality = visemes::clusterQuality(view, clustering.labels, medoids, &graphKnn, 0, sweep.dnSample);
+    std::snprintf(buf, sizeof buf, "k = 150: Dm %.4f, Dn %.4f +- %.4f over %zu gestures (METIS, medoids, Dm, Dn)",
+                  quality.dm, quality.dn, quality.dnStandardError, quality.dnRows);
     report("one clustering", clock.lap(), buf);
 
     const visemes::SweepResult r = visemes::sweepClusterCounts(view, sweep);

@@ -297,6 +297,11 @@ std::string ClusterProjectSummary::briefReport() const
     std::snprintf(buf, sizeof buf, "Dm %.4g, Dn %.4g, phone-context purity %.3f", quality.dm, quality.dn, purity);
     s << "discovery run " << run << ": " << gestures << " gestures (mean " << fixed1(meanFrames) << " frames, "
       << percent(multiPhoneShare) << " span 2 or more phones) in " << k << " visemes by " << method << "; " << buf;
+    if (quality.dnStandardError > 0) {
+        std::snprintf(buf, sizeof buf, " (Dn over a sample of %zu gestures, standard error %.2g)", quality.dnRows,
+                      quality.dnStandardError);
+        s << buf;
+    }
     if (emptyVisemes > 0)
         s << "; " << emptyVisemes << " visemes empty";
     if (visemeVersion > 0)
@@ -336,7 +341,7 @@ ClusterProjectSummary clusterProject(Project &project, int k, const ClusterProje
     reportProgress(progress, 0.8, "medians and measures");
     s.method = c.method;
     const std::vector<std::int32_t> medoids = visemes::clusterMedoids(view, c, options.medoids);
-    s.quality = visemes::clusterQuality(view, c.labels, medoids, &neighbours);
+    s.quality = visemes::clusterQuality(view, c.labels, medoids, &neighbours, 0, options.dnSample);
     s.purity = visemes::phoneContextPurity(d.gestures, c.labels);
     for (std::int32_t m : medoids)
         s.emptyVisemes += m < 0 ? 1 : 0;

@@ -55,7 +55,11 @@ std::string SweepResult::briefReport() const
                   points.size(), points.empty() ? 0 : points.front().k, points.empty() ? 0 : points.back().k, rows, cols,
                   kneeK, dmKnee ? std::to_string(*dmKnee).c_str() : "-", dnKnee ? std::to_string(*dnKnee).c_str() : "-",
                   knnSeconds, sweepSeconds, dnSearchSeconds);
-    return buf;
+    std::string out = buf;
+    if (!points.empty() && points.front().dnStandardError > 0)
+        out += "; Dn over a sample of the gestures (standard error at the first k " +
+               std::to_string(points.front().dnStandardError) + ")";
+    return out;
 }
 
 SweepResult sweepClusterCounts(FeatureView features, const SweepOptions &options, const ProgressCallback &progress)

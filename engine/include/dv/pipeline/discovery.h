@@ -117,6 +117,7 @@ struct ClusterProjectOptions
     visemes::GraphClusterOptions graph; // clusters is set from k
     visemes::KMeansOptions kmeans; // clusters is set from k
     visemes::MedoidOptions medoids;
+    std::size_t dnSample = visemes::SweepOptions{}.dnSample; // Dn over at most this many gestures (0: all)
     std::int64_t run = 0; // 0: the newest
     // Store the viseme model as a new version (VisemeStore) and make it the current one.
     bool store = false;
