@@ -84,6 +84,9 @@ void forChunks(const Chunks &chunks, int threads, const std::function<void(std::
         }
         return;
     }
+    // One report before the threads start, so that every pass reports at least once
+    // however fast it runs (the polls below come only every ~30 ms).
+    reportProgress(progress, from, step);
     parallelFor(
         chunks.count, threads, [&](std::size_t c, const std::atomic<bool> &) { work(c); },
         [&](std::size_t done) {

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <mutex>
 #include <numeric>
 
 namespace dv::visemes {
@@ -99,67 +100,111 @@ void searchKnn(FeatureView features, const KnnOptions &options, KnnGraph &g, con
     const double u = std::numeric_limits<Scalar>::epsilon() / 2;
     const double errorPerS2 = 2.0 * (2.0 * static_cast<double>(dims) + 8.0) * u;
 
-    const Eigen::Index qb = options.queryBlock, rb = options.referenceBlock;
-    const std::size_t blocks = (n + qb - 1) / qb;
+    // Every row's candidates live for the whole search: the distance matrix is symmetric,
+    // so each pair of blocks (b, c), c >= b, is multiplied once and serves both the rows of
+    // b (against c) and the rows of c (against b). Rows of block b are touched by the task
+    // of b and by every earlier task, so each block's candidates have a lock. The kept set
+    // does not depend on the order candidates arrive in (every row within the margin of
+    // the k-th best is kept), so the result is the same for any thread count.
+    std::vector<Candidates> cand(n);
+    const std::size_t pruneAt = static_cast<std::size_t>(4 * k + 64);
+    for (std::size_t i = 0; i < n; ++i) {
+        const double sq = std::sqrt(static_cast<double>(norms[static_cast<Eigen::Index>(i)])) + maxNorm;
+        cand[i].margin = 2.0 * errorPerS2 * sq * sq;
+        cand[i].k = k;
+    }
+    const Eigen::Index bs = std::max<Eigen::Index>(options.referenceBlock, options.queryBlock);
     const Eigen::Index rows = static_cast<Eigen::Index>(n);
+    const std::size_t blocks = static_cast<std::size_t>((rows + bs - 1) / bs);
+    std::vector<std::mutex> locks(blocks);
+    // Offers the screened values of one column of a dot block to the rows r0 .. r0 + nr.
+    auto offer = [&](Candidates &c, std::int32_t row, Scalar v) {
+        if (c.kept.empty())
+            c.kept.reserve(pruneAt);
+        c.kept.emplace_back(static_cast<double>(v), row);
+    };
     parallelFor(
         blocks, options.threads,
         [&](std::size_t b, const std::atomic<bool> &stop) {
-            const Eigen::Index q0 = static_cast<Eigen::Index>(b) * qb;
-            const Eigen::Index nq = std::min(qb, rows - q0);
-            std::vector<Candidates> cand(static_cast<std::size_t>(nq));
-            for (Eigen::Index i = 0; i < nq; ++i) {
-                const double sq = std::sqrt(static_cast<double>(norms[q0 + i])) + maxNorm;
-                cand[i].margin = 2.0 * errorPerS2 * sq * sq;
-                cand[i].k = k;
-                cand[i].kept.reserve(static_cast<std::size_t>(4 * k + 64));
-            }
-            const std::size_t pruneAt = static_cast<std::size_t>(4 * k + 64);
+            const Eigen::Index q0 = static_cast<Eigen::Index>(b) * bs;
+            const Eigen::Index nq = std::min(bs, rows - q0);
             Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> dot; // reference x query
-            for (Eigen::Index r0 = 0; r0 < rows && !stop; r0 += rb) {
-                const Eigen::Index nr = std::min(rb, rows - r0);
+            for (std::size_t cb = b; cb < blocks && !stop; ++cb) {
+                const Eigen::Index r0 = static_cast<Eigen::Index>(cb) * bs;
+                const Eigen::Index nr = std::min(bs, rows - r0);
                 dot.resize(nr, nq);
                 detail::gemmABt(static_cast<int>(nr), static_cast<int>(nq), static_cast<int>(dims), Scalar(1),
                                 y.row(r0).data(), static_cast<int>(y.cols()), y.row(q0).data(),
                                 static_cast<int>(y.cols()), dot.data(), static_cast<int>(nr));
                 const Scalar *rn = norms.data() + r0;
+                // The rows of b against the rows of cb.
+                {
+                    std::lock_guard<std::mutex> lock(locks[b]);
+                    for (Eigen::Index i = 0; i < nq; ++i) {
+                        Candidates &c = cand[static_cast<std::size_t>(q0 + i)];
+                        const Scalar *col = dot.col(i).data();
+                        const Scalar qn = norms[q0 + i];
+                        const std::int32_t self = static_cast<std::int32_t>(q0 + i);
+                        const double limit = c.limit;
+                        for (Eigen::Index j = 0; j < nr; ++j) {
+                            const Scalar v = qn + rn[j] - Scalar(2) * col[j];
+                            if (static_cast<double>(v) <= limit) {
+                                const std::int32_t row = static_cast<std::int32_t>(r0 + j);
+                                if (row != self)
+                                    offer(c, row, v);
+                            }
+                        }
+                        if (c.kept.size() >= pruneAt || !std::isfinite(c.limit))
+                            c.prune();
+                    }
+                }
+                if (cb == b)
+                    continue;
+                // The rows of cb against the rows of b: the same products, read across.
+                std::lock_guard<std::mutex> lock(locks[cb]);
                 for (Eigen::Index i = 0; i < nq; ++i) {
-                    Candidates &c = cand[static_cast<std::size_t>(i)];
                     const Scalar *col = dot.col(i).data();
                     const Scalar qn = norms[q0 + i];
-                    const std::int32_t self = static_cast<std::int32_t>(q0 + i);
-                    const double limit = c.limit;
+                    const std::int32_t row = static_cast<std::int32_t>(q0 + i);
                     for (Eigen::Index j = 0; j < nr; ++j) {
+                        Candidates &c = cand[static_cast<std::size_t>(r0 + j)];
                         const Scalar v = qn + rn[j] - Scalar(2) * col[j];
-                        if (static_cast<double>(v) <= limit) {
-                            const std::int32_t row = static_cast<std::int32_t>(r0 + j);
-                            if (row != self)
-                                c.kept.emplace_back(static_cast<double>(v), row);
+                        if (static_cast<double>(v) <= c.limit) {
+                            offer(c, row, v);
+                            if (c.kept.size() >= pruneAt)
+                                c.prune();
                         }
                     }
-                    if (c.kept.size() >= pruneAt || !std::isfinite(c.limit))
-                        c.prune();
                 }
-            }
-            // The kept rows measured directly, sorted by (distance, index); the first k.
-            for (Eigen::Index i = 0; i < nq; ++i) {
-                Candidates &c = cand[static_cast<std::size_t>(i)];
-                c.prune();
-                const std::size_t row = static_cast<std::size_t>(q0 + i);
-                std::vector<std::pair<double, std::int32_t>> exact;
-                exact.reserve(c.kept.size());
-                for (const auto &[v, j] : c.kept)
-                    exact.emplace_back(detail::distance(features.row(row), features.row(j), dims), j);
-                std::partial_sort(exact.begin(), exact.begin() + k, exact.end());
-                for (int t = 0; t < k; ++t) {
-                    g.distance[row * k + t] = exact[t].first;
-                    g.index[row * k + t] = exact[t].second;
+                for (Eigen::Index j = 0; j < nr; ++j) {
+                    Candidates &c = cand[static_cast<std::size_t>(r0 + j)];
+                    if (!std::isfinite(c.limit))
+                        c.prune();
                 }
             }
         },
         [&](std::size_t done) {
-            return !progress || progress(static_cast<double>(done) / static_cast<double>(blocks), "nearest neighbours");
+            // Task b multiplies blocks - b pairs: the first tasks are the long ones.
+            const double all = 0.5 * static_cast<double>(blocks) * static_cast<double>(blocks + 1);
+            const double d = static_cast<double>(done);
+            const double pairs = d * static_cast<double>(blocks) - 0.5 * d * (d - 1);
+            return !progress || progress(0.95 * pairs / all, "nearest neighbours");
         });
+    // The kept rows measured directly, sorted by (distance, index); the first k.
+    parallelFor(n, options.threads, [&](std::size_t row, const std::atomic<bool> &) {
+        Candidates &c = cand[row];
+        c.prune();
+        std::vector<std::pair<double, std::int32_t>> exact;
+        exact.reserve(c.kept.size());
+        for (const auto &[v, j] : c.kept)
+            exact.emplace_back(detail::distance(features.row(row), features.row(j), dims), j);
+        std::partial_sort(exact.begin(), exact.begin() + k, exact.end());
+        for (int t = 0; t < k; ++t) {
+            g.distance[row * k + t] = exact[t].first;
+            g.index[row * k + t] = exact[t].second;
+        }
+        std::vector<std::pair<double, std::int32_t>>().swap(c.kept);
+    });
 }
 
 } // namespace

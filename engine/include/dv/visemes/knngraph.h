@@ -20,8 +20,9 @@ struct KnnOptions
     int neighbours = 10;
     // Worker threads for the search (0: one per core).
     int threads = 0;
-    // Query rows per work item; each item multiplies its block against every other row in
-    // reference blocks of `referenceBlock` rows (one GEMM each).
+    // The rows are cut into blocks of max(queryBlock, referenceBlock) rows; work item b
+    // multiplies block b against blocks b, b + 1, ... (one GEMM each), and each product
+    // serves both blocks' rows, since distances are symmetric.
     int queryBlock = 256;
     int referenceBlock = 2048;
     // Screen candidates with float GEMMs (twice the throughput of double) rather than
@@ -52,8 +53,8 @@ struct KnnGraph
 // candidate within a rigorous bound of that form's rounding error of its k-th best, and
 // only those are measured directly as sqrt(sum (a-b)^2) and sorted by (distance, index).
 // So the result is the exact k nearest of the direct distances, ties to the lower index.
-// Cost: N^2 D multiply-adds (the GEMMs) plus N^2 comparisons; memory O(N k + N D floats +
-// threads * queryBlock * referenceBlock). Throws dv::Error on invalid options or features,
+// Cost: N^2 D / 2 multiply-adds (the GEMMs, each block pair once) plus N^2 comparisons;
+// memory O(N k + N D floats + threads * block^2). Throws dv::Error on invalid options or features,
 // and dv::Cancelled when `progress` says stop.
 KnnGraph buildKnnGraph(FeatureView features, const KnnOptions &options, const ProgressCallback &progress = {});
 
