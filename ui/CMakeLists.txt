@@ -15,6 +15,8 @@ add_library(dv_ui STATIC
   dialogs/importdialog.h
   dialogs/samplecorpusdialog.cpp
   dialogs/samplecorpusdialog.h
+  document/gesturesfacet.cpp
+  document/gesturesfacet.h
   document/labelselection.h
   document/labelsfacet.cpp
   document/labelsfacet.h

@@ -23,6 +23,7 @@ function(dv_add_qt_test name)
 endfunction()
 
 dv_add_qt_test(test_labellingeditor SOURCES labelling/test_labellingeditor.cpp)
+dv_add_qt_test(test_gesturetier SOURCES labelling/test_gesturetier.cpp)
 dv_add_qt_test(test_corpuseditor SOURCES labelling/test_corpuseditor.cpp)
 dv_add_qt_test(test_samplecorpusgui SOURCES sample/test_samplecorpusgui.cpp)
 dv_add_qt_test(test_landmarkseditor SOURCES aam/test_landmarkseditor.cpp)

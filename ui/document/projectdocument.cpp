@@ -1,5 +1,6 @@
 #include "projectdocument.h"
 
+#include "document/gesturesfacet.h"
 #include "document/labelsfacet.h"
 #include "document/landmarksfacet.h"
 #include "document/modelsfacet.h"
@@ -19,6 +20,7 @@ ProjectDocument::ProjectDocument(std::unique_ptr<Project> project)
     , mLabels(std::make_unique<LabelsFacet>(*this))
     , mLandmarks(std::make_unique<LandmarksFacet>(*this))
     , mModels(std::make_unique<ModelsFacet>(*this))
+    , mGestures(std::make_unique<GesturesFacet>(*this))
 {
     reload();
 }
@@ -75,6 +77,7 @@ void ProjectDocument::reload()
     reloadProgress();
     mLandmarks->reload();
     mModels->reload();
+    mGestures->reload(); // before labels, whose signals make the views read gestures
     mLabels->reload();
 }
 

@@ -1,5 +1,6 @@
 #include "labellingeditor.h"
 
+#include "document/gesturesfacet.h"
 #include "document/labelsfacet.h"
 #include "document/landmarksfacet.h"
 #include "document/modelsfacet.h"
@@ -82,6 +83,14 @@ LabellingEditor::LabellingEditor(const LabelIO *labelIO, QObject *parent)
             mTimeline->setSnapToFrames(on);
     });
     mDocumentActions << mSnap;
+    mGestures = mToolBar->addAction(QIcon::fromTheme(QStringLiteral("view-list-details")), tr("Show Gestures"));
+    mGestures->setCheckable(true);
+    mGestures->setChecked(QSettings().value(QStringLiteral("labelling/showGestures"), true).toBool());
+    connect(mGestures, &QAction::toggled, this, [this](bool on) {
+        QSettings().setValue(QStringLiteral("labelling/showGestures"), on);
+        if (mTimeline)
+            mTimeline->setShowGestures(on);
+    });
     mToolBar->addSeparator();
     add(QStringLiteral("document-export"), tr("Export Labels..."), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E),
         [this] { exportLabels(); });
@@ -147,6 +156,7 @@ void LabellingEditor::setDocument(ProjectDocument *document)
     for (QAction *a : std::as_const(mDocumentActions))
         a->setEnabled(document != nullptr);
     mUtteranceBox->setEnabled(document != nullptr);
+    updateGesturesAction();
     if (!document) {
         mVideo->setPlaceholder(tr("No project is open."));
         mUtteranceBox->clear();
@@ -154,6 +164,7 @@ void LabellingEditor::setDocument(ProjectDocument *document)
     }
     mTimeline = new TimelineView(document, mPlayback, mSplitter);
     mTimeline->setSnapToFrames(mSnap->isChecked());
+    mTimeline->setShowGestures(mGestures->isChecked());
     mSplitter->addWidget(mTimeline);
     mSplitter->setStretchFactor(0, 3);
     mSplitter->setStretchFactor(1, 2);
@@ -173,6 +184,8 @@ void LabellingEditor::setDocument(ProjectDocument *document)
             showTrack(mVideo->frameIndex());
     };
     mConnections << connect(&document->models(), &ModelsFacet::tracksChanged, this, refreshTrack);
+    mConnections << connect(&document->gestures(), &GesturesFacet::gesturesChanged, this,
+                            &LabellingEditor::updateGesturesAction);
     mConnections << connect(&document->landmarks(), &LandmarksFacet::landmarksChanged, this, refreshTrack);
     fillUtteranceBox();
     showUtterance(document->labels().currentUtterance());
@@ -209,6 +222,17 @@ void LabellingEditor::showUtterance(std::int64_t id)
         mVideo->setFrame(first, 0, 0.0);
         showTrack(0);
     }
+}
+
+void LabellingEditor::updateGesturesAction()
+{
+    // No run, no tier, and a disabled toggle that says why.
+    const bool any = mDocument && mDocument->gestures().run() != 0;
+    mGestures->setEnabled(any);
+    mGestures->setToolTip(
+        any ? tr("Show the gestures of discovery run %1 under the tiers (read-only)").arg(mDocument->gestures().run())
+            : tr("The project has no gestures yet: cut them with \"dvtool segment\" or "
+                 "\"dvtool discover\""));
 }
 
 void LabellingEditor::showTrack(std::int64_t frame)

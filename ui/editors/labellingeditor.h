@@ -1,7 +1,7 @@
 #pragma once
 // The labelling editor: frame-accurate video with audio playback, the waveform and the
 // utterance's tiers on one time axis (TimelineView), for checking and correcting words
-// and phones.
+// and phones, with the read-only gestures of the newest discovery run under them.
 
 #include "editor.h"
 
@@ -39,6 +39,8 @@ public:
     VideoView *videoView() const { return mVideo; }
     Playback *playback() const { return mPlayback; }
     QAction *snapAction() const { return mSnap; }
+    // Shows or hides the gestures tier; disabled while the project has no discovery run.
+    QAction *gesturesAction() const { return mGestures; }
 
 private:
     void showUtterance(std::int64_t id);
@@ -47,6 +49,7 @@ private:
     void exportLabels();
     void fillUtteranceBox();
     void showTrack(std::int64_t frame);
+    void updateGesturesAction();
 
     const LabelIO *mLabelIO;
     ProjectDocument *mDocument = nullptr;
@@ -58,6 +61,7 @@ private:
     QComboBox *mUtteranceBox;
     QAction *mPlay;
     QAction *mSnap;
+    QAction *mGestures;
     QList<QAction *> mDocumentActions;
     QList<QMetaObject::Connection> mConnections;
 };

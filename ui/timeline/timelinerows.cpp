@@ -1,10 +1,12 @@
 #include "timelinerows.h"
 
+#include "document/gesturesfacet.h"
 #include "dv/plugin/qtconvert.h"
 #include "timeaxis.h"
 
 #include <QCoreApplication>
 #include <QPainter>
+#include <QStringList>
 
 #include <algorithm>
 #include <cmath>
@@ -21,6 +23,8 @@ const QColor kPlotLine(60, 90, 150);
 const QColor kThreshold(220, 80, 60);
 const QColor kAnnotated(240, 190, 40);
 const QColor kFlagged(220, 50, 40);
+const QColor kGestureGround[2] = {QColor(246, 243, 251), QColor(235, 229, 246)};
+const QColor kGestureBoundary(120, 100, 150);
 constexpr int kNamePadding = 6;
 } // namespace
 
@@ -188,6 +192,81 @@ void TierRow::paint(QPainter &p, const RowGeometry &g) const
             p.drawLine(QPointF(x, r.top()), QPointF(x, r.bottom()));
             p.drawText(QPointF(x + 3, r.center().y() + 4), toQString(pt.mark));
         }
+    }
+    p.restore();
+    p.setPen(timelinecolors::grid);
+    p.drawLine(0, r.bottom(), g.width, r.bottom());
+}
+
+// ---------------------------------------------------------------- gestures
+
+QString GestureRow::label(const ShownGesture &g)
+{
+    QStringList phones;
+    for (const std::string &ph : g.phones)
+        phones << toQString(ph);
+    return phones.join(QLatin1Char('-'));
+}
+
+void GestureRow::paint(QPainter &p, const RowGeometry &g) const
+{
+    const QRect r = g.rect;
+    const TimeAxis &axis = g.axis;
+    const bool selected = mData.selected >= 0;
+    p.fillRect(QRect(0, r.top(), TimeAxis::kGutter, r.height()), selected ? kSelectedGutter : timelinecolors::gutter);
+    p.setPen(Qt::black);
+    const int half = r.height() / 2;
+    paintName(p, {axis, g.width, QRect(r.left(), r.top() + 4, r.width(), half - 4)}, mData.name, selected);
+    p.save();
+    QFont small = p.font();
+    small.setPointSizeF(small.pointSizeF() * 0.85);
+    p.setFont(small);
+    p.setPen(Qt::darkGray);
+    paintName(p, {axis, g.width, QRect(r.left(), r.top() + half, r.width(), half - 4)}, mData.detail);
+    p.restore();
+
+    const QRect content = g.content();
+    p.fillRect(content, Qt::white);
+    p.save();
+    p.setClipRect(content);
+    if (mData.gestures.empty()) {
+        p.setPen(Qt::darkGray);
+        p.drawText(content, Qt::AlignCenter, mData.empty);
+    }
+    const QFontMetrics fm(p.font());
+    const double frame = axis.frameDuration();
+    for (const ShownGesture &gs : mData.gestures) {
+        if (gs.end < axis.viewStart() || gs.start > axis.viewEnd())
+            continue;
+        const double x0 = g.x(gs.start);
+        const double x1 = g.x(gs.end);
+        const QRectF box(x0, r.top() + 1, x1 - x0, r.height() - 2);
+        p.fillRect(box, gs.index == mData.selected ? kSelectedInterval : kGestureGround[gs.index % 2]);
+        p.setPen(Qt::black);
+        const int room = int(x1 - x0) - 4;
+        if (room > 6)
+            p.drawText(box, Qt::AlignCenter, fm.elidedText(label(gs), Qt::ElideRight, room));
+        // Flagged frames: a red mark under each, or a dashed line when only the store's
+        // per-gesture flag is known.
+        const double markTop = r.bottom() - 5;
+        if (!gs.flaggedFrames.empty()) {
+            for (int f : gs.flaggedFrames) {
+                const double t = axis.frameRate().frameToSeconds(f);
+                const double fx0 = g.x(t);
+                const double fx1 = std::max(fx0 + 2, g.x(t + frame));
+                p.fillRect(QRectF(fx0, markTop, fx1 - fx0, 4), kFlagged);
+            }
+        } else if (gs.hasFlagged) {
+            p.setPen(QPen(kFlagged, 2, Qt::DashLine));
+            p.drawLine(QPointF(x0 + 2, markTop + 2), QPointF(x1 - 2, markTop + 2));
+        }
+    }
+    // The boundaries between gestures, as TierRow draws a tier's inner boundaries (the
+    // gestures tile the track, whose ends are the utterance's).
+    p.setPen(QPen(kGestureBoundary, 1.0));
+    for (std::size_t i = 1; i < mData.gestures.size(); ++i) {
+        const double x = g.x(mData.gestures[i].start);
+        p.drawLine(QPointF(x, r.top()), QPointF(x, r.bottom()));
     }
     p.restore();
     p.setPen(timelinecolors::grid);

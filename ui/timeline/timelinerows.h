@@ -104,6 +104,38 @@ private:
     Highlight mHighlight;
 };
 
+struct ShownGesture;
+
+// A discovery run's gestures (§4.2), read-only: each gesture an interval labelled by the
+// phones it overlaps ("s-p-iy", elided to fit), on alternating tinted grounds that tell it
+// from the editable tiers; flagged frames as red marks along the bottom (a gesture the
+// store marks as flagged without its track: a dashed red line under all of it).
+class GestureRow : public TimelineRow
+{
+public:
+    static constexpr int kHeight = 46;
+    struct Data
+    {
+        const std::vector<ShownGesture> &gestures;
+        QString name; // in the gutter, "gestures"
+        QString detail; // under the name, small: "run 3"
+        QString empty; // shown across the row when there are no gestures
+        int selected = -1; // the selected gesture, drawn as a selected interval
+    };
+    explicit GestureRow(const Data &data)
+        : mData(data)
+    {
+    }
+    int height() const override { return kHeight; }
+    void paint(QPainter &p, const RowGeometry &g) const override;
+
+    // The phones of `g` as the row labels it: "s-p-iy" (empty when it overlaps none).
+    static QString label(const ShownGesture &g);
+
+private:
+    const Data &mData;
+};
+
 // A per-frame quantity against time, such as the tracking residual (paper section 3.2):
 // one value per video frame, drawn at the frame's start; frames can be marked (annotated:
 // amber) or flagged (red), and a dashed line shows a threshold.

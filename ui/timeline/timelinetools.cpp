@@ -176,6 +176,7 @@ void TierEditTool::selectInterval(int tierIndex, int interval, double cursor)
 {
     LabelSelection sel = mDocument->labels().selection();
     sel.tier = tierIndex;
+    sel.gesture = -1;
     sel.interval = interval;
     sel.boundary = 0;
     sel.cursor = cursor;
@@ -238,6 +239,45 @@ std::unique_ptr<QUndoCommand> BoundaryDragTool::finish(ProjectDocument *document
     if (!after.moveBoundary(mBoundary, mTime))
         return nullptr;
     return std::make_unique<MoveBoundary>(document, utterance, mTier, mBoundary, mRun, mOriginal, after);
+}
+
+// ---------------------------------------------------------------- GestureTierTool
+
+LabelSelection GestureTierTool::select(LabelSelection sel, int index, double start, double end, double cursor)
+{
+    sel.tier = -1;
+    sel.interval = -1;
+    sel.boundary = 0;
+    sel.gesture = index;
+    sel.start = start;
+    sel.end = end;
+    sel.cursor = cursor;
+    return sel;
+}
+
+QString GestureTierTool::readOnlyMessage()
+{
+    return QCoreApplication::translate("dv::GestureTierTool",
+                                       "The gestures tier is read-only: gestures come from segmentation, and each "
+                                       "one's label is the phones it overlaps.");
+}
+
+void GestureTierTool::press(double x, bool onBoundary)
+{
+    mActive = true;
+    mOnBoundary = onBoundary;
+    mTold = false;
+    mPressX = x;
+}
+
+QString GestureTierTool::moveTo(double x)
+{
+    if (!mActive || !mOnBoundary || mTold || std::abs(x - mPressX) < kDragThreshold)
+        return {};
+    mTold = true;
+    return QCoreApplication::translate("dv::GestureTierTool",
+                                       "Gesture boundaries cannot be moved: gestures come from segmentation. Cut "
+                                       "the gestures again (dvtool segment) to change them.");
 }
 
 // ---------------------------------------------------------------- RangeSelectTool

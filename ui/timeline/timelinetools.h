@@ -99,6 +99,38 @@ private:
     double mTime = 0;
 };
 
+// The read-only gestures tier (GesturesFacet). A click selects a gesture: its time range
+// becomes the selected range, so Tab and Play Selection play it as they play an interval.
+// Gestures come from segmentation and nothing here edits them: pressing on a gesture
+// boundary and dragging moves nothing, and the first move past kDragThreshold pixels
+// (once per press) returns what to tell the user.
+class GestureTierTool
+{
+public:
+    static constexpr double kDragThreshold = 3; // pixels
+
+    // `selection` with gesture `index` selected: its range [start, end] (seconds) and the
+    // cursor at `cursor`; the tier, interval and boundary selections are cleared.
+    static LabelSelection select(LabelSelection selection, int index, double start, double end, double cursor);
+    // Why an edit of the tier (a key, a double-click) is refused.
+    static QString readOnlyMessage();
+
+    // A press at widget x `x` on the tier; `onBoundary`: on a gesture boundary.
+    void press(double x, bool onBoundary);
+    bool isActive() const { return mActive; }
+    bool isOnBoundary() const { return mActive && mOnBoundary; }
+    // The mouse moved to `x`: the message, the first time a pressed boundary has been
+    // dragged past the threshold; empty otherwise.
+    QString moveTo(double x);
+    void end() { mActive = false; }
+
+private:
+    bool mActive = false;
+    bool mOnBoundary = false;
+    bool mTold = false;
+    double mPressX = 0;
+};
+
 // Dragging out a time range (on the ruler or the waveform) from an anchor.
 class RangeSelectTool
 {

@@ -1,5 +1,6 @@
 #include "timelineview.h"
 
+#include "document/gesturesfacet.h"
 #include "document/labelsfacet.h"
 #include "document/projectdocument.h"
 #include "dv/plugin/qtconvert.h"
@@ -12,6 +13,7 @@
 #include <QMouseEvent>
 #include <QPainter>
 #include <QScrollBar>
+#include <QToolTip>
 #include <QUndoCommand>
 #include <QUndoStack>
 #include <QWheelEvent>
@@ -52,6 +54,10 @@ TimelineView::TimelineView(ProjectDocument *document, Playback *playback, QWidge
             update();
     });
     connect(&document->labels(), &LabelsFacet::selectionChanged, this, [this] { update(); });
+    connect(&document->gestures(), &GesturesFacet::gesturesChanged, this, [this] {
+        updateGeometry();
+        update();
+    });
     connect(playback, &Playback::positionChanged, this, [this](double t) {
         followPlayhead(t);
         update();
@@ -75,6 +81,22 @@ void TimelineView::showUtterance(std::int64_t id)
 void TimelineView::setSnapToFrames(bool snap)
 {
     mEdits.setSnapToFrames(snap);
+    update();
+}
+
+void TimelineView::setShowGestures(bool show)
+{
+    if (show == mShowGestures)
+        return;
+    mShowGestures = show;
+    mGestureTool.end();
+    // A hidden gesture stays out of the selection; its range stays selected.
+    LabelSelection sel = mDocument->labels().selection();
+    if (!show && sel.gesture >= 0) {
+        sel.gesture = -1;
+        mDocument->labels().setSelection(sel);
+    }
+    updateGeometry();
     update();
 }
 
@@ -113,6 +135,88 @@ QRect TimelineView::tierRect(int index) const
     return {0, w.bottom() + 1 + index * TierRow::kHeight, width(), TierRow::kHeight};
 }
 
+bool TimelineView::hasGestureRow() const
+{
+    return mShowGestures && utterance() && mDocument->gestures().run() != 0;
+}
+
+QRect TimelineView::gestureRect() const
+{
+    if (!hasGestureRow())
+        return {};
+    // Under the tiers; under the "no tiers" note when there are none.
+    const int tiers = std::max(1, int(utterance()->tiers.tiers.size()));
+    return {0, tierRect(tiers).top(), width(), GestureRow::kHeight};
+}
+
+int TimelineView::rowsBottom() const
+{
+    const QRect g = gestureRect();
+    if (!g.isNull())
+        return g.bottom() + 1;
+    return tierRect(utterance() ? int(utterance()->tiers.tiers.size()) : 0).top();
+}
+
+const std::vector<ShownGesture> &TimelineView::shownGestures() const
+{
+    static const std::vector<ShownGesture> none;
+    return hasGestureRow() ? mDocument->gestures().gestures(mEdits.utteranceId()) : none;
+}
+
+int TimelineView::gestureAt(double x) const
+{
+    return gestureAtTime(xToTime(x));
+}
+
+int TimelineView::gestureAtTime(double t) const
+{
+    for (const ShownGesture &g : shownGestures()) {
+        if (t >= g.start && t < g.end)
+            return g.index;
+    }
+    return -1;
+}
+
+bool TimelineView::isOnGestureBoundary(double x) const
+{
+    for (const ShownGesture &g : shownGestures()) {
+        if (std::abs(timeToX(g.start) - x) <= kBoundaryGrab + 0.5
+            || std::abs(timeToX(g.end) - x) <= kBoundaryGrab + 0.5)
+            return true;
+    }
+    return false;
+}
+
+QString TimelineView::gestureToolTip(int index) const
+{
+    const std::vector<ShownGesture> &all = shownGestures();
+    if (index < 0 || index >= int(all.size()))
+        return {};
+    const ShownGesture &g = all[std::size_t(index)];
+    QStringList lines;
+    lines
+        << tr("Gesture %1 of %2 (discovery run %3)").arg(g.index + 1).arg(all.size()).arg(mDocument->gestures().run());
+    lines << tr("Frames %1 to %2: %n frame(s), %3 s", nullptr, g.frames())
+                 .arg(g.startFrame)
+                 .arg(g.endFrame - 1)
+                 .arg(g.end - g.start, 0, 'f', 3);
+    QStringList phones;
+    for (const std::string &ph : g.phones)
+        phones << toQString(ph);
+    lines << (phones.isEmpty() ? tr("Overlaps no labelled phone")
+                               : tr("Phones: %1").arg(phones.join(QLatin1Char(' '))));
+    if (!g.flaggedFrames.empty()) {
+        QStringList frames;
+        for (int f : g.flaggedFrames)
+            frames << QString::number(f);
+        lines << tr("Flagged frames %1: interpolated before cutting, no boundary beside them")
+                     .arg(frames.join(QStringLiteral(", ")));
+    } else if (g.hasFlagged) {
+        lines << tr("Has flagged frames: interpolated before cutting, no boundary beside them");
+    }
+    return lines.join(QLatin1Char('\n'));
+}
+
 int TimelineView::tierAt(int y) const
 {
     const Utterance *u = utterance();
@@ -146,8 +250,9 @@ QSize TimelineView::sizeHint() const
 {
     const Utterance *u = utterance();
     const int tiers = u ? int(u->tiers.tiers.size()) : 2;
-    return {800, RulerRow::kHeight + (mPeaks.empty() ? 0 : WaveformRow::kHeight) + tiers * TierRow::kHeight
-                     + mScroll->sizeHint().height()};
+    return {800,
+            RulerRow::kHeight + (mPeaks.empty() ? 0 : WaveformRow::kHeight) + tiers * TierRow::kHeight
+                + (hasGestureRow() ? GestureRow::kHeight : 0) + mScroll->sizeHint().height()};
 }
 
 QSize TimelineView::minimumSizeHint() const
@@ -273,15 +378,27 @@ void TimelineView::paintEvent(QPaintEvent *)
         p.drawText(tierRect(0).adjusted(TimeAxis::kGutter, 0, 0, 0), Qt::AlignCenter,
                    tr("This utterance has no tiers: import a label file for it."));
     }
+    paintGestures(p, sel);
     paintOverlays(p);
+}
+
+void TimelineView::paintGestures(QPainter &p, const LabelSelection &sel)
+{
+    if (!hasGestureRow())
+        return;
+    const std::int64_t run = mDocument->gestures().run();
+    const GestureRow::Data data{
+        shownGestures(), tr("gestures"), tr("run %1").arg(run),
+        tr("No gestures for this utterance in discovery run %1 (it had no track then).").arg(run),
+        sel.tier < 0 ? sel.gesture : -1};
+    GestureRow(data).paint(p, {*axis(), width(), gestureRect()});
 }
 
 void TimelineView::paintOverlays(QPainter &p)
 {
     const LabelSelection &sel = mDocument->labels().selection();
-    const Utterance *u = utterance();
     const int top = waveformRect().top();
-    const int bottom = tierRect(int(u->tiers.tiers.size())).top();
+    const int bottom = rowsBottom();
     p.save();
     p.setClipRect(QRect(TimeAxis::axisLeft(), 0, TimeAxis::axisRight(width()) - TimeAxis::axisLeft(), height()));
     if (sel.end > sel.start) {
@@ -316,11 +433,26 @@ void TimelineView::mousePressEvent(QMouseEvent *event)
         return;
     const QPointF pos = event->position();
     const int ti = tierAt(int(pos.y()));
+    if (gestureRect().contains(pos.toPoint())) {
+        // The gestures tier selects, and never edits (GestureTierTool).
+        if (pos.x() < TimeAxis::axisLeft())
+            return;
+        mGestureTool.press(pos.x(), isOnGestureBoundary(pos.x()));
+        const int gi = gestureAt(pos.x());
+        if (gi >= 0) {
+            const ShownGesture &g = shownGestures()[std::size_t(gi)];
+            const double t = std::clamp(xToTime(pos.x()), 0.0, mEdits.duration());
+            mDocument->labels().setSelection(
+                GestureTierTool::select(mDocument->labels().selection(), gi, g.start, g.end, t));
+        }
+        return;
+    }
     if (pos.x() < TimeAxis::axisLeft()) {
         // The gutter: select the tier.
         if (ti >= 0) {
             LabelSelection sel = mDocument->labels().selection();
             sel.tier = ti;
+            sel.gesture = -1;
             sel.interval = -1;
             sel.boundary = 0;
             mDocument->labels().setSelection(sel);
@@ -334,6 +466,7 @@ void TimelineView::mousePressEvent(QMouseEvent *event)
         if (b > 0) {
             LabelSelection sel = mDocument->labels().selection();
             sel.tier = ti;
+            sel.gesture = -1;
             sel.boundary = b;
             sel.interval = -1;
             sel.cursor = tr->boundaryTime(b);
@@ -353,6 +486,7 @@ void TimelineView::mousePressEvent(QMouseEvent *event)
     sel.start = sel.end = t;
     sel.interval = -1;
     sel.boundary = 0;
+    sel.gesture = -1;
     mDocument->labels().setSelection(sel);
     mRange.begin(t);
 }
@@ -360,6 +494,11 @@ void TimelineView::mousePressEvent(QMouseEvent *event)
 void TimelineView::mouseMoveEvent(QMouseEvent *event)
 {
     const QPointF pos = event->position();
+    if (mGestureTool.isActive()) {
+        report(mGestureTool.moveTo(pos.x()));
+        setCursor(mGestureTool.isOnBoundary() ? Qt::ForbiddenCursor : Qt::ArrowCursor);
+        return;
+    }
     if (!mDrag.isActive() && !mRange.isActive()) {
         const int ti = tierAt(int(pos.y()));
         setCursor(ti >= 0 && pos.x() >= TimeAxis::axisLeft() && boundaryAt(ti, pos.x()) > 0 ? Qt::SizeHorCursor
@@ -382,6 +521,10 @@ void TimelineView::mouseReleaseEvent(QMouseEvent *event)
     if (event->button() != Qt::LeftButton)
         return;
     mRange.end();
+    if (mGestureTool.isActive()) {
+        mGestureTool.end();
+        setCursor(Qt::ArrowCursor);
+    }
     if (!mDrag.isActive())
         return;
     if (std::unique_ptr<QUndoCommand> move = mDrag.finish(mDocument, mEdits.utteranceId())) {
@@ -394,6 +537,10 @@ void TimelineView::mouseReleaseEvent(QMouseEvent *event)
 void TimelineView::mouseDoubleClickEvent(QMouseEvent *event)
 {
     const QPointF pos = event->position();
+    if (gestureRect().contains(pos.toPoint()) && pos.x() >= TimeAxis::axisLeft()) {
+        emit message(GestureTierTool::readOnlyMessage());
+        return;
+    }
     const int ti = tierAt(int(pos.y()));
     const Tier *t = tier(ti);
     if (!t || !t->isInterval() || pos.x() < TimeAxis::axisLeft())
@@ -417,6 +564,23 @@ void TimelineView::wheelEvent(QWheelEvent *event)
 
 bool TimelineView::event(QEvent *e)
 {
+    if (e->type() == QEvent::ToolTip) {
+        auto *help = static_cast<QHelpEvent *>(e);
+        const int gi = gestureRect().contains(help->pos()) && help->pos().x() >= TimeAxis::axisLeft()
+            ? gestureAt(help->pos().x())
+            : -1;
+        if (gi < 0) {
+            QToolTip::hideText();
+            e->ignore();
+            return true;
+        }
+        // The tip stays while the mouse is over the same gesture.
+        const ShownGesture &g = shownGestures()[std::size_t(gi)];
+        const QRect over(QPoint(int(timeToX(g.start)), gestureRect().top()),
+                         QPoint(int(timeToX(g.end)), gestureRect().bottom()));
+        QToolTip::showText(help->globalPos(), gestureToolTip(gi), this, over);
+        return true;
+    }
     // Tab plays the selection, as in Praat, instead of moving the focus.
     if (e->type() == QEvent::KeyPress) {
         auto *ke = static_cast<QKeyEvent *>(e);
@@ -439,24 +603,48 @@ void TimelineView::keyPressEvent(QKeyEvent *event)
     const bool shift = event->modifiers() & Qt::ShiftModifier;
     const bool alt = event->modifiers() & Qt::AltModifier;
     const double duration = mEdits.duration();
+    const bool onGestures = sel.tier < 0 && sel.gesture >= 0;
     switch (event->key()) {
     case Qt::Key_Return:
     case Qt::Key_Enter:
-        addBoundaryAtCursor();
+        if (onGestures)
+            emit message(GestureTierTool::readOnlyMessage());
+        else
+            addBoundaryAtCursor();
         return;
     case Qt::Key_Delete:
     case Qt::Key_Backspace:
-        removeSelectedBoundary();
+        if (onGestures)
+            emit message(GestureTierTool::readOnlyMessage());
+        else
+            removeSelectedBoundary();
         return;
     case Qt::Key_F2:
-        renameSelectedInterval();
+        if (onGestures)
+            emit message(GestureTierTool::readOnlyMessage());
+        else
+            renameSelectedInterval();
         return;
     case Qt::Key_Up:
     case Qt::Key_Down: {
         const int n = int(u->tiers.tiers.size());
-        if (n == 0)
+        const bool down = event->key() == Qt::Key_Down;
+        // The gestures tier is the row under the last tier.
+        if (down && sel.tier == n - 1 && hasGestureRow()) {
+            const int gi = gestureAtTime(sel.cursor);
+            if (gi < 0)
+                return;
+            sel.tier = -1;
+            sel.gesture = gi;
+            sel.interval = -1;
+            sel.boundary = 0;
+            mDocument->labels().setSelection(sel);
             return;
-        sel.tier = std::clamp(sel.tier + (event->key() == Qt::Key_Up ? -1 : 1), 0, n - 1);
+        }
+        if (n == 0 || (onGestures && down))
+            return;
+        sel.gesture = -1;
+        sel.tier = onGestures ? n - 1 : std::clamp(sel.tier + (down ? 1 : -1), 0, n - 1);
         const Tier &t = u->tiers.tiers[std::size_t(sel.tier)];
         sel.interval = t.isInterval() ? t.intervalAt(sel.cursor) : -1;
         sel.boundary = 0;
@@ -467,7 +655,7 @@ void TimelineView::keyPressEvent(QKeyEvent *event)
     case Qt::Key_Right: {
         const int dir = event->key() == Qt::Key_Left ? -1 : 1;
         if (alt) {
-            report(mEdits.nudgeSelectedBoundary(dir));
+            report(onGestures ? GestureTierTool::readOnlyMessage() : mEdits.nudgeSelectedBoundary(dir));
             return;
         }
         if (shift) {
@@ -479,6 +667,11 @@ void TimelineView::keyPressEvent(QKeyEvent *event)
         sel.boundary = 0;
         if (t && t->isInterval())
             sel.interval = t->intervalAt(sel.cursor);
+        if (onGestures) {
+            // The gesture under the cursor; at the utterance's end, the last one.
+            const int gi = gestureAtTime(sel.cursor);
+            sel.gesture = gi >= 0 ? gi : sel.gesture;
+        }
         mDocument->labels().setSelection(sel);
         axis()->ensureVisible(sel.cursor);
         return;

@@ -5,6 +5,10 @@
 // gesture and build the undo commands (timeline/timelinetools.h); this widget lays the rows
 // out and routes events.
 //
+// Under the tiers, when the project has a discovery run, a read-only gestures tier
+// (GesturesFacet's run, in video-frame time): click a gesture to select its range, hover
+// for its frames and phones; its boundaries cannot be dragged (the status bar says why).
+//
 // Mouse: click a tier to select an interval; drag a boundary to move it (one undo step
 // per drag, snapped to video frames when snapping is on); drag on the waveform to select
 // a time range; double-click an interval to rename it; Ctrl+wheel zooms, wheel scrolls.
@@ -30,6 +34,7 @@ namespace dv {
 
 class Playback;
 class ProjectDocument;
+struct ShownGesture;
 
 class TimelineView : public QWidget
 {
@@ -66,6 +71,18 @@ public:
     QRect tierRect(int tier) const;
     int tierAt(int y) const;
 
+    // The gestures tier: shown when showGestures() is on and the project has a discovery
+    // run (an utterance the run has no gestures for shows the row with a note saying so).
+    bool showGestures() const { return mShowGestures; }
+    void setShowGestures(bool show);
+    bool hasGestureRow() const;
+    // The gestures tier's rect (whole width), empty when it is not shown.
+    QRect gestureRect() const;
+    // The gesture of the current utterance under widget x, or -1.
+    int gestureAt(double x) const;
+    // What hovering gesture `index` shows: its number, frames, duration, phones and flags.
+    QString gestureToolTip(int index) const;
+
     // The inline label editor (visible while renaming).
     QLineEdit *labelEditor() const { return mEditor; }
 
@@ -100,6 +117,12 @@ private:
     const Utterance *utterance() const { return mEdits.utterance(); }
     const Tier *tier(int index) const { return mEdits.tier(index); }
     int boundaryAt(int tier, double x) const;
+    const std::vector<ShownGesture> &shownGestures() const;
+    int gestureAtTime(double seconds) const;
+    bool isOnGestureBoundary(double x) const;
+    // Where the rows end: the cursor's time readout goes under it.
+    int rowsBottom() const;
+    void paintGestures(QPainter &p, const LabelSelection &sel);
     void report(const QString &error);
     void onViewChanged();
     void paintOverlays(QPainter &p);
@@ -119,6 +142,8 @@ private:
     TierEditTool mEdits;
     BoundaryDragTool mDrag;
     RangeSelectTool mRange;
+    GestureTierTool mGestureTool;
+    bool mShowGestures = true;
 
     QLineEdit *mEditor;
     int mEditTier = -1;
