@@ -186,6 +186,9 @@ void LabellingEditor::setDocument(ProjectDocument *document)
     mConnections << connect(&document->models(), &ModelsFacet::tracksChanged, this, refreshTrack);
     mConnections << connect(&document->gestures(), &GesturesFacet::gesturesChanged, this,
                             &LabellingEditor::updateGesturesAction);
+    // ProjectDocument::reload() re-reads the runs without a signal of the gestures facet.
+    mConnections << connect(&document->labels(), &LabelsFacet::utterancesChanged, this,
+                            &LabellingEditor::updateGesturesAction);
     mConnections << connect(&document->landmarks(), &LandmarksFacet::landmarksChanged, this, refreshTrack);
     fillUtteranceBox();
     showUtterance(document->labels().currentUtterance());

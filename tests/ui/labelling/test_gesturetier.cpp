@@ -272,6 +272,31 @@ void test_GestureTier::eachGestureListsThePhonesItOverlaps()
     }
     QVERIFY(multi > 0); // some gesture spans two or more phones
 
+    // And that is what is painted: in each gesture's box, the dark text pixels span the
+    // width of its label (elided to the box, as the row does).
+    const QImage image = mTimeline->grab().toImage();
+    const QRect row = mTimeline->gestureRect();
+    const QFontMetrics fm(mTimeline->font());
+    for (std::size_t i = 0; i < stored.size(); ++i) {
+        const int x0 = int(std::ceil(mTimeline->timeToX(u.fps.frameToSeconds(stored[i].start)))) + 1;
+        const int x1 = int(std::floor(mTimeline->timeToX(u.fps.frameToSeconds(stored[i].end)))) - 1;
+        const QString text = fm.elidedText(GestureRow::label(shown[i]), Qt::ElideRight, x1 - x0 - 2);
+        int left = x1, right = x0 - 1;
+        for (int y = row.top() + 8; y < row.bottom() - 8; ++y)
+            for (int x = x0; x < x1; ++x)
+                if (qGray(image.pixel(x, y)) < 110) {
+                    left = std::min(left, x);
+                    right = std::max(right, x);
+                }
+        const int painted = right - left + 1;
+        QVERIFY2(std::abs(painted - fm.horizontalAdvance(text)) <= 3,
+                 qPrintable(QStringLiteral("gesture %1: %2 px of text, \"%3\" is %4 px")
+                                .arg(i)
+                                .arg(painted)
+                                .arg(text)
+                                .arg(fm.horizontalAdvance(text))));
+    }
+
     // Hovering shows the gesture's number, frames and phones.
     const std::size_t k = 3;
     const QPoint at = gestureCentre(stored[k]);
@@ -476,6 +501,17 @@ void test_GestureTier::noGesturesNoTier()
     const int height = mTimeline->sizeHint().height();
     mTimeline->setShowGestures(false);
     QCOMPARE(mTimeline->sizeHint().height(), height);
+    mTimeline->setShowGestures(true);
+
+    // Gestures cut while the project is open (as dvtool would), then a reload: the tier
+    // and its toggle come.
+    const std::int64_t run = pipeline::segmentProject(mWindow->document()->project()).run;
+    mWindow->document()->reload();
+    QVERIFY(mEditor->gesturesAction()->isEnabled());
+    QVERIFY(mTimeline->hasGestureRow());
+    QCOMPARE(mTimeline->sizeHint().height(), height + GestureRow::kHeight);
+    QCOMPARE(mWindow->document()->gestures().run(), run);
+    QCOMPARE(boundaryColumns().size(), storedGestures(run).size() - 1);
 }
 
 void test_GestureTier::screenshot()
