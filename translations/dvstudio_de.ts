@@ -136,6 +136,17 @@
     </message>
 </context>
 <context>
+    <name>dv::GestureTierTool</name>
+    <message>
+        <source>The gestures tier is read-only: gestures come from segmentation, and each one&apos;s label is the phones it overlaps.</source>
+        <translation>Die Gestenebene ist schreibgeschützt: Gesten stammen aus der Segmentierung, und jede ist mit den Lauten beschriftet, die sie überlappt.</translation>
+    </message>
+    <message>
+        <source>Gesture boundaries cannot be moved: gestures come from segmentation. Cut the gestures again (dvtool segment) to change them.</source>
+        <translation>Gestengrenzen lassen sich nicht verschieben: Gesten stammen aus der Segmentierung. Schneiden Sie die Gesten neu (dvtool segment), um sie zu ändern.</translation>
+    </message>
+</context>
+<context>
     <name>dv::ImportDialog</name>
     <message>
         <source>Replace utterances that are already in the project</source>
@@ -412,6 +423,18 @@
     <message>
         <source>tracked</source>
         <translation>verfolgt</translation>
+    </message>
+    <message>
+        <source>Show Gestures</source>
+        <translation>Gesten anzeigen</translation>
+    </message>
+    <message>
+        <source>Show the gestures of discovery run %1 under the tiers (read-only)</source>
+        <translation>Die Gesten des Entdeckungslaufs %1 unter den Ebenen anzeigen (schreibgeschützt)</translation>
+    </message>
+    <message>
+        <source>The project has no gestures yet: cut them with &quot;dvtool segment&quot; or &quot;dvtool discover&quot;</source>
+        <translation>Das Projekt hat noch keine Gesten: Schneiden Sie sie mit »dvtool segment« oder »dvtool discover«</translation>
     </message>
 </context>
 <context>
@@ -1146,6 +1169,45 @@
     <message>
         <source>Select an interval first.</source>
         <translation>Wählen Sie zuerst ein Intervall aus.</translation>
+    </message>
+    <message>
+        <source>Gesture %1 of %2 (discovery run %3)</source>
+        <translation>Geste %1 von %2 (Entdeckungslauf %3)</translation>
+    </message>
+    <message numerus="yes">
+        <source>Frames %1 to %2: %n frame(s), %3 s</source>
+        <translation>
+            <numerusform>Bilder %1 bis %2: %n Bild, %3 s</numerusform>
+            <numerusform>Bilder %1 bis %2: %n Bilder, %3 s</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Overlaps no labelled phone</source>
+        <translation>Überlappt keinen beschrifteten Laut</translation>
+    </message>
+    <message>
+        <source>Phones: %1</source>
+        <translation>Laute: %1</translation>
+    </message>
+    <message>
+        <source>Flagged frames %1: interpolated before cutting, no boundary beside them</source>
+        <translation>Markierte Bilder %1: vor dem Schneiden interpoliert, keine Grenze daneben</translation>
+    </message>
+    <message>
+        <source>Has flagged frames: interpolated before cutting, no boundary beside them</source>
+        <translation>Enthält markierte Bilder: vor dem Schneiden interpoliert, keine Grenze daneben</translation>
+    </message>
+    <message>
+        <source>gestures</source>
+        <translation>Gesten</translation>
+    </message>
+    <message>
+        <source>run %1</source>
+        <translation>Lauf %1</translation>
+    </message>
+    <message>
+        <source>Discovery run %1 has no gestures for this utterance: it was not tracked, or too short, when the run was made.</source>
+        <translation>Entdeckungslauf %1 hat keine Gesten für diese Äußerung: Sie war nicht verfolgt oder zu kurz, als der Lauf erstellt wurde.</translation>
     </message>
 </context>
 <context>

@@ -136,6 +136,17 @@
     </message>
 </context>
 <context>
+    <name>dv::GestureTierTool</name>
+    <message>
+        <source>The gestures tier is read-only: gestures come from segmentation, and each one&apos;s label is the phones it overlaps.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Gesture boundaries cannot be moved: gestures come from segmentation. Cut the gestures again (dvtool segment) to change them.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>dv::ImportDialog</name>
     <message>
         <source>Replace utterances that are already in the project</source>
@@ -411,6 +422,18 @@
     </message>
     <message>
         <source>tracked</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Show Gestures</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Show the gestures of discovery run %1 under the tiers (read-only)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The project has no gestures yet: cut them with &quot;dvtool segment&quot; or &quot;dvtool discover&quot;</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1145,6 +1168,45 @@
     </message>
     <message>
         <source>Select an interval first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Gesture %1 of %2 (discovery run %3)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Frames %1 to %2: %n frame(s), %3 s</source>
+        <translation>
+            <numerusform>Frames %1 to %2: %n frame, %3 s</numerusform>
+            <numerusform>Frames %1 to %2: %n frames, %3 s</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Overlaps no labelled phone</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Phones: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Flagged frames %1: interpolated before cutting, no boundary beside them</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Has flagged frames: interpolated before cutting, no boundary beside them</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>gestures</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>run %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Discovery run %1 has no gestures for this utterance: it was not tracked, or too short, when the run was made.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -389,7 +389,9 @@ void TimelineView::paintGestures(QPainter &p, const LabelSelection &sel)
     const std::int64_t run = mDocument->gestures().run();
     const GestureRow::Data data{
         shownGestures(), tr("gestures"), tr("run %1").arg(run),
-        tr("No gestures for this utterance in discovery run %1 (it had no track then).").arg(run),
+        tr("Discovery run %1 has no gestures for this utterance: it was not tracked, or too short, when the run was "
+           "made.")
+            .arg(run),
         sel.tier < 0 ? sel.gesture : -1};
     GestureRow(data).paint(p, {*axis(), width(), gestureRect()});
 }
