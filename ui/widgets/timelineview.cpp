@@ -55,6 +55,18 @@ TimelineView::TimelineView(ProjectDocument *document, Playback *playback, QWidge
     });
     connect(&document->labels(), &LabelsFacet::selectionChanged, this, [this] { update(); });
     connect(&document->gestures(), &GesturesFacet::gesturesChanged, this, [this] {
+        // Another run (or none): a selected gesture that is not there any more, or is
+        // another one now, is no longer selected; its range stays.
+        LabelSelection sel = mDocument->labels().selection();
+        if (sel.gesture >= 0) {
+            const std::vector<ShownGesture> &all = shownGestures();
+            const bool same = sel.gesture < int(all.size()) && all[std::size_t(sel.gesture)].start == sel.start
+                && all[std::size_t(sel.gesture)].end == sel.end;
+            if (!same) {
+                sel.gesture = -1;
+                mDocument->labels().setSelection(sel);
+            }
+        }
         updateGeometry();
         update();
     });

@@ -358,6 +358,16 @@ void test_GestureTier::clickingAGestureSelectsItsFramesAndTabPlaysThem()
     playback->advance(1.0);
     QVERIFY(!playback->isPlaying());
 
+    // Up goes to the phones tier above, Down back to the gesture under the cursor.
+    const int phonesTier = storedUtterance().tiers.phonesTier();
+    QCOMPARE(phonesTier, int(storedUtterance().tiers.tiers.size()) - 1);
+    QTest::keyClick(mTimeline, Qt::Key_Up);
+    QCOMPARE(mWindow->document()->labels().selection().tier, phonesTier);
+    QCOMPARE(mWindow->document()->labels().selection().gesture, -1);
+    QTest::keyClick(mTimeline, Qt::Key_Down);
+    QCOMPARE(mWindow->document()->labels().selection().tier, -1);
+    QCOMPARE(mWindow->document()->labels().selection().gesture, int(k));
+
     // Keys that would edit a tier refuse, and leave the file as it was.
     QSignalSpy messages(mTimeline, &TimelineView::message);
     const Utterance before = storedUtterance();
@@ -469,8 +479,13 @@ void test_GestureTier::aNewRunShowsAtOnce()
     QCOMPARE(mWindow->document()->gestures().run(), std::int64_t(2));
     QCOMPARE(boundaryColumns().size(), second.size() - 1);
 
-    // An older run can be chosen; reopening shows the newest again.
+    // An older run can be chosen, and 0 goes back to the newest. A gesture selected in
+    // one run is not selected in another where it is not the same.
+    QVERIFY(!(storedGestures(1)[second.size() - 1] == second.back())); // run 1's of that index differs
+    QTest::mouseClick(mTimeline, Qt::LeftButton, {}, gestureCentre(second.back()));
+    QCOMPARE(mWindow->document()->labels().selection().gesture, int(second.size()) - 1);
     QVERIFY(mWindow->document()->gestures().setRun(1));
+    QCOMPARE(mWindow->document()->labels().selection().gesture, -1);
     QCOMPARE(boundaryColumns().size(), first - 1);
     QVERIFY(!mWindow->document()->gestures().setRun(7));
     mWindow->document()->gestures().setRun(0);
