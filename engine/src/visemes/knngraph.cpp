@@ -79,6 +79,19 @@ struct Candidates
     }
 };
 
+// Rows screened per branch-free test in the scans below.
+constexpr Eigen::Index kScanChunk = 64;
+
+// The smallest Scalar >= limit, so that v <= atLeast(limit) holds whenever double(v) <= limit.
+template<typename Scalar>
+Scalar atLeast(double limit)
+{
+    Scalar s = static_cast<Scalar>(limit);
+    if (static_cast<double>(s) < limit)
+        s = std::nextafter(s, std::numeric_limits<Scalar>::infinity());
+    return s;
+}
+
 template<typename Scalar>
 void searchKnn(FeatureView features, const KnnOptions &options, KnnGraph &g, const ProgressCallback &progress)
 {
@@ -129,6 +142,7 @@ void searchKnn(FeatureView features, const KnnOptions &options, KnnGraph &g, con
             const Eigen::Index q0 = static_cast<Eigen::Index>(b) * bs;
             const Eigen::Index nq = std::min(bs, rows - q0);
             Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> dot; // reference x query
+            std::vector<Scalar> coarseLimits; // the reference rows' limits, rounded up to Scalar
             for (std::size_t cb = b; cb < blocks && !stop; ++cb) {
                 const Eigen::Index r0 = static_cast<Eigen::Index>(cb) * bs;
                 const Eigen::Index nr = std::min(bs, rows - r0);
@@ -146,12 +160,23 @@ void searchKnn(FeatureView features, const KnnOptions &options, KnnGraph &g, con
                         const Scalar qn = norms[q0 + i];
                         const std::int32_t self = static_cast<std::int32_t>(q0 + i);
                         const double limit = c.limit;
-                        for (Eigen::Index j = 0; j < nr; ++j) {
-                            const Scalar v = qn + rn[j] - Scalar(2) * col[j];
-                            if (static_cast<double>(v) <= limit) {
-                                const std::int32_t row = static_cast<std::int32_t>(r0 + j);
-                                if (row != self)
-                                    offer(c, row, v);
+                        const Scalar coarse = atLeast<Scalar>(limit);
+                        for (Eigen::Index j0 = 0; j0 < nr; j0 += kScanChunk) {
+                            const Eigen::Index j1 = std::min<Eigen::Index>(nr, j0 + kScanChunk);
+                            // Most chunks hold no candidate once the limit has settled: a
+                            // branch-free test first (it vectorises), then the chunk's rows.
+                            bool any = false;
+                            for (Eigen::Index j = j0; j < j1; ++j)
+                                any |= qn + rn[j] - Scalar(2) * col[j] <= coarse;
+                            if (!any)
+                                continue;
+                            for (Eigen::Index j = j0; j < j1; ++j) {
+                                const Scalar v = qn + rn[j] - Scalar(2) * col[j];
+                                if (static_cast<double>(v) <= limit) {
+                                    const std::int32_t row = static_cast<std::int32_t>(r0 + j);
+                                    if (row != self)
+                                        offer(c, row, v);
+                                }
                             }
                         }
                         if (c.kept.size() >= pruneAt || !std::isfinite(c.limit))
@@ -162,17 +187,30 @@ void searchKnn(FeatureView features, const KnnOptions &options, KnnGraph &g, con
                     continue;
                 // The rows of cb against the rows of b: the same products, read across.
                 std::lock_guard<std::mutex> lock(locks[cb]);
+                coarseLimits.resize(static_cast<std::size_t>(nr));
+                for (Eigen::Index j = 0; j < nr; ++j)
+                    coarseLimits[static_cast<std::size_t>(j)] = atLeast<Scalar>(cand[static_cast<std::size_t>(r0 + j)].limit);
                 for (Eigen::Index i = 0; i < nq; ++i) {
                     const Scalar *col = dot.col(i).data();
                     const Scalar qn = norms[q0 + i];
                     const std::int32_t row = static_cast<std::int32_t>(q0 + i);
-                    for (Eigen::Index j = 0; j < nr; ++j) {
-                        Candidates &c = cand[static_cast<std::size_t>(r0 + j)];
-                        const Scalar v = qn + rn[j] - Scalar(2) * col[j];
-                        if (static_cast<double>(v) <= c.limit) {
-                            offer(c, row, v);
-                            if (c.kept.size() >= pruneAt)
-                                c.prune();
+                    for (Eigen::Index j0 = 0; j0 < nr; j0 += kScanChunk) {
+                        const Eigen::Index j1 = std::min<Eigen::Index>(nr, j0 + kScanChunk);
+                        bool any = false;
+                        for (Eigen::Index j = j0; j < j1; ++j)
+                            any |= qn + rn[j] - Scalar(2) * col[j] <= coarseLimits[static_cast<std::size_t>(j)];
+                        if (!any)
+                            continue;
+                        for (Eigen::Index j = j0; j < j1; ++j) {
+                            Candidates &c = cand[static_cast<std::size_t>(r0 + j)];
+                            const Scalar v = qn + rn[j] - Scalar(2) * col[j];
+                            if (static_cast<double>(v) <= c.limit) {
+                                offer(c, row, v);
+                                if (c.kept.size() >= pruneAt) {
+                                    c.prune();
+                                    coarseLimits[static_cast<std::size_t>(j)] = atLeast<Scalar>(c.limit);
+                                }
+                            }
                         }
                     }
                 }
