@@ -106,6 +106,7 @@ dv_add_engine_module(visemes
   SOURCES src/visemes/blockdistance.h src/visemes/features.cpp src/visemes/graphpartition.cpp
           src/visemes/kmeans.cpp src/visemes/knee.cpp src/visemes/knngraph.cpp src/visemes/medoids.cpp
           src/visemes/sweep.cpp src/visemes/visememodel.cpp src/visemes/visemestore.cpp
+          src/visemes/curation.cpp
   USES core store
   PRIVATE_LIBS Eigen3::Eigen METIS::METIS)
 

@@ -306,12 +306,13 @@ int runCluster(Invocation &inv)
     if (sweep ? !sweepRange(inv, inv.value(QStringLiteral("sweep")), &so, &code)
               : !wholeNumber(inv, QStringLiteral("k"), 2, &k, &code))
         return code;
-    auto project = openProject(inv, sweep ? dv::OpenMode::ReadOnly : dv::OpenMode::ReadWrite, &code);
+    // A sweep is stored too (the studio's knee plot reads it), so both write.
+    auto project = openProject(inv, dv::OpenMode::ReadWrite, &code);
     if (!project)
         return code;
     return guarded(inv, [&] {
         if (sweep) {
-            const auto s = dv::pipeline::sweepProject(*project, so, run, inv.progress());
+            const auto s = dv::pipeline::sweepProject(*project, {so, run, true}, inv.progress());
             inv.endProgress();
             if (inv.isSet(QStringLiteral("table")))
                 printSweepTable(inv, s.sweep);
@@ -354,17 +355,10 @@ int runDiscover(Invocation &inv)
         inv.endProgress();
         inv.out() << Tr::tr("Super-features: %1").arg(dv::toQString(f.briefReport())) << Qt::endl;
         // A small corpus has fewer gestures than the paper's sweep reaches: end it below them.
-        if (std::int64_t(so.last) >= f.gestures) {
-            const int last = so.first + (int(f.gestures - 1) - so.first) / so.step * so.step;
-            if (last < so.first + 2 * so.step)
-                throw dv::Error("the project has " + std::to_string(f.gestures)
-                                + " gestures, too few for a sweep from k = " + std::to_string(so.first)
-                                + "; give a smaller --sweep");
-            inv.out() << Tr::tr("The sweep ends at k = %1, below the %2 gestures").arg(last).arg(f.gestures)
+        if (dv::pipeline::fitSweepToGestures(so, f.gestures))
+            inv.out() << Tr::tr("The sweep ends at k = %1, below the %2 gestures").arg(so.last).arg(f.gestures)
                       << Qt::endl;
-            so.last = last;
-        }
-        const auto w = dv::pipeline::sweepProject(*project, so, s.run, inv.progress());
+        const auto w = dv::pipeline::sweepProject(*project, {so, s.run, true}, inv.progress());
         inv.endProgress();
         inv.out() << Tr::tr("Sweep: %1").arg(dv::toQString(w.briefReport())) << Qt::endl;
         inv.out() << Tr::tr("Knee: k = %1").arg(w.sweep.kneeK) << Qt::endl;
@@ -386,6 +380,7 @@ QJsonObject visemeModelJson(const dv::visemes::VisemeModel &m)
     for (int v = 0; v < m.visemeCount(); ++v) {
         const dv::visemes::Viseme &x = m.viseme(v);
         QJsonObject o{{QStringLiteral("index"), v},
+                      {QStringLiteral("name"), dv::toQString(m.name(v))},
                       {QStringLiteral("members"), qint64(x.members.size())},
                       {QStringLiteral("meanFrames"), x.meanFrames},
                       {QStringLiteral("medianFrames"), qint64(x.medianFrames)}};
@@ -446,7 +441,22 @@ int runVisemes(Invocation &inv)
                     current.insert(QStringLiteral("id"), qint64(v.id));
                 }
             }
-            QJsonObject o{{QStringLiteral("versions"), list}};
+            QJsonArray sweeps;
+            for (const dv::StoredSweep &w : store.sweeps()) {
+                QJsonArray points;
+                for (const dv::visemes::SweepPoint &p : w.points)
+                    points.append(QJsonObject{{QStringLiteral("k"), p.k},
+                                              {QStringLiteral("dm"), p.dm},
+                                              {QStringLiteral("dn"), p.dn},
+                                              {QStringLiteral("dmScaled"), p.dmScaled},
+                                              {QStringLiteral("dnScaled"), p.dnScaled}});
+                sweeps.append(QJsonObject{{QStringLiteral("id"), qint64(w.id)},
+                                          {QStringLiteral("gestureRun"), qint64(w.gestureRun)},
+                                          {QStringLiteral("method"), dv::toQString(w.method)},
+                                          {QStringLiteral("kneeK"), w.kneeK},
+                                          {QStringLiteral("points"), points}});
+            }
+            QJsonObject o{{QStringLiteral("versions"), list}, {QStringLiteral("sweeps"), sweeps}};
             if (!current.isEmpty())
                 o.insert(QStringLiteral("current"), current);
             inv.out() << QString::fromUtf8(QJsonDocument(o).toJson(QJsonDocument::Indented));
@@ -466,6 +476,16 @@ int runVisemes(Invocation &inv)
                              .arg(dv::toQString(v.method))
                              .arg(v.gestureRun)
                              .arg(dv::toQString(v.created), dv::toQString(v.summary))
+                      << '\n';
+        for (const dv::StoredSweep &w : store.sweeps())
+            inv.out() << Tr::tr("sweep %1: k = %2 to %3 in steps of %4 by %5 over discovery run %6; knee k = %7")
+                             .arg(w.id)
+                             .arg(w.first)
+                             .arg(w.last)
+                             .arg(w.step)
+                             .arg(dv::toQString(w.method))
+                             .arg(w.gestureRun)
+                             .arg(w.kneeK)
                       << '\n';
         return int(Success);
     });
@@ -537,7 +557,8 @@ void registerDiscoverCommands(Cli &cli)
              Tr::tr("With --k, partitions the kNN similarity graph of the run's super-features into K visemes with "
                     "METIS (or k-means++), prints Dm, Dn and phone-context purity, and stores the viseme model as the "
                     "project's new current version. With --sweep (the paper: "
-                    "40:600:5), measures Dm and Dn for every k of the range and prints the knee (Kneedle) (§4.4)."),
+                    "40:600:5), measures Dm and Dn for every k of the range, prints the knee (Kneedle) (§4.4) and "
+                    "stores the sweep for the studio's knee plot."),
              {{QStringLiteral("k"), QChar(), QStringLiteral("K"), Tr::tr("Number of visemes")},
               {QStringLiteral("sweep"), QChar(), QStringLiteral("FIRST:LAST:STEP"), Tr::tr("Sweep k over this range")},
               {QStringLiteral("table"), QChar(), {}, Tr::tr("With --sweep: print k, Dm and Dn per k, tab-separated")},
@@ -551,8 +572,9 @@ void registerDiscoverCommands(Cli &cli)
     cli.add({QStringLiteral("visemes"),
              Tr::tr("List the viseme model versions, show the current one, or choose another"),
              QStringLiteral("PROJECT"),
-             Tr::tr("Lists every stored viseme model version (the current one marked with *). With --json, also the "
-                    "current model: per viseme its members, duration, median gesture and phone strings. With "
+             Tr::tr("Lists every stored viseme model version (the current one marked with *) and every stored sweep "
+                    "of k. With --json, also the current model: per viseme its name, members, duration, median "
+                    "gesture and phone strings. With "
                     "--current N, makes version N the current one."),
              {{QStringLiteral("json"), QChar(), {}, Tr::tr("Print JSON")},
               {QStringLiteral("current"), QChar(), QStringLiteral("N"), Tr::tr("Make version N the current one")}},

@@ -30,5 +30,6 @@ dv_add_engine_test(test_gestures SOURCES gestures/test_segmentation.cpp gestures
                                  gestures/test_ubmarchive.cpp gestures/test_gesturestore.cpp LABELS gestures)
 
 dv_add_engine_test(test_visemes SOURCES visemes/test_clustering.cpp visemes/test_knee.cpp visemes/test_visememodel.cpp visemes/test_visemestore.cpp
+                   visemes/test_curation.cpp
                    LABELS visemes)
 target_link_libraries(test_visemes PRIVATE ZLIB::ZLIB) # re-checksums a hand-damaged archive

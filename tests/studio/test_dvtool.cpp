@@ -412,6 +412,18 @@ void test_Dvtool::discoveryOnTrackedSample(const QString &project)
     const QString svgText = QString::fromUtf8(svgFile.readAll());
     QVERIFY2(svgText.contains(QStringLiteral("knee k = %1</text>").arg(knee)), qPrintable(svgText));
     QCOMPARE(svgText.count(QStringLiteral("<polyline")), 2);
+    // The sweep is kept in the project for the studio's knee plot.
+    {
+        auto p = dv::Project::open(project.toStdString(), dv::OpenMode::ReadOnly);
+        const auto sweeps = dv::VisemeStore(*p).sweeps();
+        QCOMPARE(int(sweeps.size()), 1);
+        QCOMPARE(sweeps[0].gestureRun, 1);
+        QCOMPARE(sweeps[0].kneeK, knee);
+        QCOMPARE(sweeps[0].method, std::string("metis-kway"));
+        QCOMPARE(int(sweeps[0].points.size()), 10);
+        QCOMPARE(sweeps[0].points.front().k, 4);
+        QCOMPARE(sweeps[0].points.back().k, 40);
+    }
     r = dvtool({QStringLiteral("cluster"), project, QStringLiteral("--sweep"), QStringLiteral("40:6000:5")});
     QCOMPARE(r.code, 1);
     QVERIFY2(r.err.contains(QStringLiteral("k up to 6000 needs more than %1 gestures").arg(s.gestures)), qPrintable(r.err));
@@ -436,6 +448,11 @@ void test_Dvtool::discoveryOnTrackedSample(const QString &project)
         QCOMPARE(int(visemes.versions().size()), 2);
         QCOMPARE(visemes.current()->gestureRun, 2);
         QCOMPARE(visemes.current()->visemes, m.captured(1).toInt());
+        const auto sweep = visemes.latestSweep();
+        QVERIFY(sweep);
+        QCOMPARE(sweep->gestureRun, 2);
+        QCOMPARE(sweep->kneeK, m.captured(1).toInt());
+        QCOMPARE(int(visemes.sweeps().size()), 2);
     }
 
     // The versions, the current model as JSON, and choosing another.
@@ -443,6 +460,10 @@ void test_Dvtool::discoveryOnTrackedSample(const QString &project)
     QVERIFY2(r.code == 0, qPrintable(r.err));
     const QJsonObject v = QJsonDocument::fromJson(r.out.toUtf8()).object();
     QCOMPARE(v.value(QStringLiteral("versions")).toArray().size(), 2);
+    const QJsonArray sweeps = v.value(QStringLiteral("sweeps")).toArray();
+    QCOMPARE(sweeps.size(), 2);
+    QCOMPARE(sweeps[0].toObject().value(QStringLiteral("kneeK")).toInt(), knee);
+    QCOMPARE(sweeps[0].toObject().value(QStringLiteral("points")).toArray().size(), 10);
     const QJsonObject current = v.value(QStringLiteral("current")).toObject();
     QCOMPARE(current.value(QStringLiteral("id")).toInt(), 2);
     QCOMPARE(current.value(QStringLiteral("visemes")).toArray().size(), m.captured(1).toInt());
@@ -456,6 +477,9 @@ void test_Dvtool::discoveryOnTrackedSample(const QString &project)
     r = dvtool({QStringLiteral("visemes"), project});
     QVERIFY2(r.out.contains(QStringLiteral("* version 1: 8 visemes by metis-kway from discovery run 1")), qPrintable(r.out));
     QVERIFY2(r.out.contains(QStringLiteral("\n  version 2: ")), qPrintable(r.out));
+    QVERIFY2(r.out.contains(QStringLiteral("sweep 1: k = 4 to 40 in steps of 4 by metis-kway over discovery run 1; "
+                                           "knee k = %1\n").arg(knee)),
+             qPrintable(r.out));
     r = dvtool({QStringLiteral("visemes"), project, QStringLiteral("--current"), QStringLiteral("9")});
     QCOMPARE(r.code, 1);
     QVERIFY2(r.err.contains(QStringLiteral("there is no viseme model version 9")), qPrintable(r.err));

@@ -144,6 +144,11 @@ std::string ArchiveWriter::finish() const
 }
 
 ArchiveReader::ArchiveReader(std::string_view bytes, std::string_view kind, std::uint32_t version, std::string what)
+    : ArchiveReader(bytes, kind, version, version, std::move(what))
+{ }
+
+ArchiveReader::ArchiveReader(std::string_view bytes, std::string_view kind, std::uint32_t oldest,
+                             std::uint32_t newest, std::string what)
     : mWhat(std::move(what))
 {
     std::size_t pos = 0;
@@ -179,9 +184,13 @@ ArchiveReader::ArchiveReader(std::string_view bytes, std::string_view kind, std:
     // Only now that the bytes are known to be what was written does the kind count.
     if (storedKind != kind)
         throw Error(mWhat + " holds a \"" + storedKind + "\" model, not \"" + std::string(kind) + "\"");
-    if (storedVersion != version)
+    if (storedVersion < oldest || storedVersion > newest)
         throw Error(mWhat + " was built by another version of DV Studio (layout " + std::to_string(storedVersion)
-                    + ", this one reads " + std::to_string(version) + "); build it again");
+                    + ", this one reads "
+                    + (oldest == newest ? std::to_string(newest)
+                                        : std::to_string(oldest) + " to " + std::to_string(newest))
+                    + "); build it again");
+    mVersion = storedVersion;
     mPayload = bytes.substr(pos, payload);
 }
 

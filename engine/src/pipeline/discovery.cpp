@@ -364,13 +364,83 @@ std::string SweepProjectSummary::briefReport() const
 SweepProjectSummary sweepProject(Project &project, const visemes::SweepOptions &options, std::int64_t run,
                                  const ProgressCallback &progress)
 {
-    const DiscoveryData d = loadDiscoveryData(project, run);
+    return sweepProject(project, SweepProjectOptions{options, run, false}, progress);
+}
+
+SweepProjectSummary sweepProject(Project &project, const SweepProjectOptions &options, const ProgressCallback &progress)
+{
+    const DiscoveryData d = loadDiscoveryData(project, options.run);
     SweepProjectSummary s;
     s.run = d.run;
     s.gestures = std::int64_t(d.refs.size());
     s.meanFrames = d.meanFrames();
     s.multiPhoneShare = d.multiPhoneShare();
-    s.sweep = visemes::sweepClusterCounts(d.view(), options, progress);
+    s.sweep = visemes::sweepClusterCounts(d.view(), options.sweep, progress);
+    if (options.store) {
+        const visemes::SweepOptions &o = options.sweep;
+        StoredSweep stored;
+        stored.gestureRun = d.run;
+        stored.trackModel = GestureStore(project).run(d.run)->trackModel;
+        stored.method = o.method == visemes::ClusterMethod::KMeans ? "kmeans++"
+                        : o.graph.recursive                        ? "metis-recursive"
+                                                                   : "metis-kway";
+        stored.first = o.first;
+        stored.last = o.last;
+        stored.step = o.step;
+        stored.kneeK = s.sweep.kneeK;
+        stored.dmKnee = s.sweep.dmKnee;
+        stored.dnKnee = s.sweep.dnKnee;
+        stored.gestures = std::int64_t(s.sweep.rows);
+        stored.dim = std::int64_t(s.sweep.cols);
+        stored.points = s.sweep.points;
+        std::ostringstream settings;
+        settings << "k " << o.first << ":" << o.last << ":" << o.step << " by " << stored.method << "; kNN "
+                 << o.knn.neighbours << " neighbours, Dn from " << o.dnNeighbours;
+        stored.settings = settings.str();
+        s.storedSweep = VisemeStore(project).addSweep(stored);
+    }
+    return s;
+}
+
+bool fitSweepToGestures(visemes::SweepOptions &options, std::int64_t gestures)
+{
+    if (std::int64_t(options.last) < gestures)
+        return false;
+    const std::int64_t last = options.first + (gestures - 1 - options.first) / options.step * options.step;
+    if (gestures - 1 < options.first || last < options.first + 2 * std::int64_t(options.step))
+        throw Error("the project has " + std::to_string(gestures) + " gestures, too few for a sweep from k = "
+                    + std::to_string(options.first) + "; give a smaller range");
+    options.last = int(last);
+    return true;
+}
+
+std::string DiscoverProjectSummary::briefReport() const
+{
+    return segment.briefReport() + "; " + superFeatures.briefReport() + "; " + sweep.briefReport() + "; "
+        + cluster.briefReport();
+}
+
+DiscoverProjectSummary discoverProject(Project &project, const DiscoverProjectOptions &options,
+                                       const ProgressCallback &progress)
+{
+    DiscoverProjectSummary s;
+    s.segment = segmentProject(project, options.segment, scaled(progress, 0.0, 0.1));
+    SuperFeatureOptions sfo = options.superFeatures;
+    sfo.run = s.segment.run;
+    s.superFeatures = superFeaturesForProject(project, sfo, scaled(progress, 0.1, 0.5));
+    SweepProjectOptions so{options.sweep, s.segment.run, true};
+    s.sweepFitted = fitSweepToGestures(so.sweep, s.superFeatures.gestures);
+    s.sweep = sweepProject(project, so, scaled(progress, 0.5, 0.9));
+    ClusterProjectOptions co;
+    co.method = options.sweep.method;
+    co.knn = options.sweep.knn;
+    co.similarity = options.sweep.similarity;
+    co.graph = options.sweep.graph;
+    co.kmeans = options.sweep.kmeans;
+    co.medoids = options.sweep.medoids;
+    co.run = s.segment.run;
+    co.store = true;
+    s.cluster = clusterProject(project, s.sweep.sweep.kneeK, co, scaled(progress, 0.9, 1.0));
     return s;
 }
 

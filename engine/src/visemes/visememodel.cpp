@@ -11,10 +11,16 @@
 namespace dv::visemes {
 
 VisemeModel::VisemeModel(std::vector<GestureInfo> gestures, std::vector<std::int32_t> labels,
-                         std::vector<std::int32_t> medoids)
+                         std::vector<std::int32_t> medoids, std::vector<std::string> names)
     : mGestures(std::move(gestures))
     , mLabels(std::move(labels))
+    , mNames(std::move(names))
 {
+    if (mNames.empty())
+        mNames.resize(medoids.size());
+    if (mNames.size() != medoids.size())
+        throw Error("viseme model: " + std::to_string(mNames.size()) + " names for " + std::to_string(medoids.size()) +
+                    " visemes");
     if (mLabels.size() != mGestures.size())
         throw Error("viseme model: " + std::to_string(mLabels.size()) + " labels for " +
                     std::to_string(mGestures.size()) + " gestures");
@@ -35,6 +41,30 @@ VisemeModel::VisemeModel(std::vector<GestureInfo> gestures, std::vector<std::int
         mVisemes[v].medoid = m;
     }
     computeStatistics();
+}
+
+VisemeAssignment VisemeModel::assignment() const
+{
+    VisemeAssignment a;
+    a.labels = mLabels;
+    for (const Viseme &v : mVisemes)
+        a.medoids.push_back(v.medoid);
+    a.names = mNames;
+    return a;
+}
+
+VisemeModel VisemeModel::withAssignment(VisemeAssignment assignment) const
+{
+    return VisemeModel(mGestures, std::move(assignment.labels), std::move(assignment.medoids),
+                       std::move(assignment.names));
+}
+
+int VisemeModel::nonEmptyVisemeCount() const
+{
+    int n = 0;
+    for (const Viseme &v : mVisemes)
+        n += v.members.empty() ? 0 : 1;
+    return n;
 }
 
 void VisemeModel::computeStatistics()
@@ -120,12 +150,15 @@ double VisemeModel::phoneGivenViseme(std::string_view phone, int v) const
 
 std::string VisemeModel::briefReport() const
 {
-    std::size_t used = 0;
-    for (const Viseme &v : mVisemes)
-        used += v.members.empty() ? 0 : 1;
-    char buf[200];
-    std::snprintf(buf, sizeof buf, "viseme model: %d visemes (%zu non-empty), %zu gestures, %zu phones, %lld bigrams",
-                  visemeCount(), used, gestureCount(), mPhones.size(), static_cast<long long>(mBigramTotal));
+    std::size_t named = 0;
+    for (const std::string &n : mNames)
+        named += n.empty() ? 0 : 1;
+    char buf[240];
+    std::snprintf(buf, sizeof buf, "viseme model: %d visemes (%d non-empty), %zu gestures, %zu phones, %lld bigrams",
+                  visemeCount(), nonEmptyVisemeCount(), gestureCount(), mPhones.size(),
+                  static_cast<long long>(mBigramTotal));
+    if (named > 0)
+        return std::string(buf) + ", " + std::to_string(named) + " named";
     return buf;
 }
 
@@ -165,12 +198,14 @@ std::string VisemeModel::serialise() const
     w.integers("phone ids", ids);
     w.integers("labels", labels);
     w.integers("medoids", medoids);
+    for (const std::string &name : mNames) // version 2
+        w.string("name", name);
     return w.finish();
 }
 
 VisemeModel VisemeModel::deserialise(std::string_view bytes)
 {
-    ArchiveReader r(bytes, "visemes", kArchiveVersion, "the stored viseme model");
+    ArchiveReader r(bytes, "visemes", kOldestArchiveVersion, kArchiveVersion, "the stored viseme model");
     constexpr std::int64_t kMax = 0x7fffffff;
     const std::int64_t n = r.integer("gestures", 0, kMax);
     const std::int64_t k = r.integer("visemes", 0, kMax);
@@ -189,6 +224,12 @@ VisemeModel VisemeModel::deserialise(std::string_view bytes)
     const auto ids = r.integers("phone ids");
     const auto labels = r.integers("labels", n);
     const auto medoids = r.integers("medoids", k);
+    std::vector<std::string> names;
+    if (r.version() >= 2) {
+        // One name per viseme (k is bounded already: the medoids field held k values).
+        for (std::int64_t v = 0; v < k; ++v)
+            names.push_back(r.string("name"));
+    }
     r.finish();
 
     if (offsets[0] != 0 || offsets[static_cast<std::size_t>(n)] != static_cast<std::int64_t>(ids.size()))
@@ -222,7 +263,7 @@ VisemeModel VisemeModel::deserialise(std::string_view bytes)
         med[v] = static_cast<std::int32_t>(medoids[v]);
     }
     try {
-        return VisemeModel(std::move(gestures), std::move(lab), std::move(med));
+        return VisemeModel(std::move(gestures), std::move(lab), std::move(med), std::move(names));
     } catch (const Error &e) {
         r.fail(e.what());
     }

@@ -17,6 +17,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -125,6 +126,72 @@ TEST(Discovery, SegmentSuperFeaturesClusterAndSweepOnSyntheticTracks)
     EXPECT_EQ(w.sweep.points.size(), 5u);
     EXPECT_GE(w.sweep.kneeK, 4);
     EXPECT_LE(w.sweep.kneeK, 20);
+    EXPECT_EQ(w.storedSweep, 0);
+    EXPECT_TRUE(dv::VisemeStore(*p).sweeps().empty()); // not asked to store
+
+    // Stored, the sweep comes back as it was measured.
+    const auto ws = pipeline::sweepProject(*p, {so, 0, true});
+    EXPECT_EQ(ws.storedSweep, 1);
+    const auto sweep = dv::VisemeStore(*p).latestSweep(seg.run);
+    ASSERT_TRUE(sweep);
+    EXPECT_EQ(sweep->method, "metis-kway");
+    EXPECT_EQ(sweep->kneeK, ws.sweep.kneeK);
+    EXPECT_EQ(sweep->first, 4);
+    EXPECT_EQ(sweep->last, 20);
+    EXPECT_EQ(sweep->step, 4);
+    EXPECT_EQ(sweep->gestures, seg.gestures);
+    EXPECT_EQ(sweep->dim, sf.dim);
+    EXPECT_EQ(sweep->trackModel, dv::ModelStore(*p).newestModel("aam")->id);
+    ASSERT_EQ(sweep->points.size(), ws.sweep.points.size());
+    for (std::size_t i = 0; i < sweep->points.size(); ++i) {
+        EXPECT_EQ(sweep->points[i].k, ws.sweep.points[i].k);
+        EXPECT_DOUBLE_EQ(sweep->points[i].dm, ws.sweep.points[i].dm);
+        EXPECT_DOUBLE_EQ(sweep->points[i].dnScaled, ws.sweep.points[i].dnScaled);
+    }
+}
+
+TEST(Discovery, FitSweepToGestures)
+{
+    dv::visemes::SweepOptions o; // 40:600:5
+    EXPECT_FALSE(pipeline::fitSweepToGestures(o, 1000));
+    EXPECT_EQ(o.last, 600);
+    EXPECT_TRUE(pipeline::fitSweepToGestures(o, 78));
+    EXPECT_EQ(o.last, 75); // the largest 40 + 5n below 78
+    o.last = 600;
+    EXPECT_THROW(pipeline::fitSweepToGestures(o, 45), dv::Error); // only k = 40 would remain
+    o.first = 4;
+    o.step = 4;
+    o.last = 600;
+    EXPECT_TRUE(pipeline::fitSweepToGestures(o, 13));
+    EXPECT_EQ(o.last, 12);
+}
+
+TEST(Discovery, DiscoverProjectRunsEveryStepAndStoresTheKnee)
+{
+    dvtest::TempDir dir;
+    auto p = syntheticProject(dir / "a.dvproj");
+    pipeline::DiscoverProjectOptions o;
+    o.sweep.first = 4;
+    o.sweep.step = 4; // last 600 is fitted below the gestures
+    std::vector<double> reported;
+    const auto s = pipeline::discoverProject(*p, o, [&](double f, std::string_view) {
+        reported.push_back(f);
+        return true;
+    });
+    EXPECT_TRUE(s.sweepFitted);
+    EXPECT_LT(s.sweep.sweep.points.back().k, s.segment.gestures);
+    EXPECT_EQ(s.cluster.k, s.sweep.sweep.kneeK);
+    const dv::VisemeStore store(*p);
+    ASSERT_TRUE(store.current());
+    EXPECT_EQ(store.current()->visemes, s.sweep.sweep.kneeK);
+    EXPECT_EQ(store.current()->gestureRun, s.segment.run);
+    ASSERT_TRUE(store.latestSweep(s.segment.run));
+    EXPECT_EQ(store.latestSweep(s.segment.run)->kneeK, s.cluster.k);
+    ASSERT_FALSE(reported.empty());
+    // Each step inside its share of the bar (threads of the sweep may report out of order).
+    EXPECT_GE(*std::min_element(reported.begin(), reported.end()), 0.0);
+    EXPECT_LE(*std::max_element(reported.begin(), reported.end()), 1.0);
+    EXPECT_GE(*std::max_element(reported.begin(), reported.end()), 0.9);
 }
 
 TEST(Discovery, CancelledStepsStoreNothing)

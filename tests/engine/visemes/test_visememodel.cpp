@@ -1,6 +1,7 @@
 // The viseme model on a tiny hand-made corpus: phone strings, durations, bigrams,
 // Pr(phone | viseme), purity, and its archive (round trip; damaged blobs refused).
 
+#include <dv/core/archive.h>
 #include <dv/core/error.h>
 #include <dv/visemes/visememodel.h>
 
@@ -158,6 +159,72 @@ TEST(VisemeModelArchive, WellFormedButInconsistentBlobIsRefused)
     std::memcpy(&bytes[bytes.size() - 4], &crc, 4);
     const std::string e = errorOf(bytes);
     EXPECT_NE(e.find("gesture 0 has viseme 7"), std::string::npos) << e;
+}
+
+
+// A version 1 archive, as DV Studio wrote it before viseme names: the same fields without
+// the names. Written here field by field, as the old writer did.
+std::string versionOneArchive()
+{
+    dv::ArchiveWriter w("visemes", 1);
+    w.integer("gestures", 2);
+    w.integer("visemes", 2);
+    w.integer("phones", 2);
+    w.string("phone", "b");
+    w.string("phone", "p");
+    w.integer("utterances", 1);
+    w.string("utterance", "a");
+    w.integers("utterance of gesture", {0, 0});
+    w.integers("first frame", {0, 4});
+    w.integers("end frame", {4, 9});
+    w.integers("phone offsets", {0, 1, 3});
+    w.integers("phone ids", {1, 0, 1});
+    w.integers("labels", {1, 0});
+    w.integers("medoids", {1, 0});
+    return w.finish();
+}
+
+TEST(VisemeModelArchive, VersionOneIsStillReadWithoutNames)
+{
+    const VisemeModel m = VisemeModel::deserialise(versionOneArchive());
+    ASSERT_EQ(m.visemeCount(), 2);
+    EXPECT_EQ(m.name(0), "");
+    EXPECT_EQ(m.name(1), "");
+    EXPECT_EQ(m.labels(), (std::vector<std::int32_t>{1, 0}));
+    EXPECT_EQ(m.gesture(0).phones, (std::vector<std::string>{"p"}));
+    EXPECT_EQ(m.gesture(1).phones, (std::vector<std::string>{"b", "p"}));
+    EXPECT_EQ(m.viseme(1).medoid, 0);
+    // Written again it is a version 2 archive that reads back the same.
+    const std::string again = m.serialise();
+    EXPECT_NE(again, versionOneArchive());
+    EXPECT_EQ(VisemeModel::deserialise(again).serialise(), again);
+}
+
+TEST(VisemeModelArchive, NamesRoundTripAndAreChecked)
+{
+    const VisemeModel base = tinyModel();
+    VisemeAssignment a = base.assignment();
+    a.names = {"closure", "", "release"};
+    const VisemeModel named = base.withAssignment(a);
+    const VisemeModel back = VisemeModel::deserialise(named.serialise());
+    EXPECT_EQ(back.name(0), "closure");
+    EXPECT_EQ(back.name(1), "");
+    EXPECT_EQ(back.name(2), "release");
+    EXPECT_EQ(back.assignment(), named.assignment());
+    EXPECT_THROW(VisemeModel(std::vector<GestureInfo>{{"a", 0, 4, {"p"}}}, {0}, {0}, {"x", "y"}), dv::Error);
+}
+
+TEST(VisemeModelArchive, ForeignAndNewerArchivesAreRefused)
+{
+    dv::ArchiveWriter hmm("hmm", 1);
+    hmm.integer("states", 3);
+    std::string e = errorOf(hmm.finish());
+    EXPECT_NE(e.find("holds a \"hmm\" model, not \"visemes\""), std::string::npos) << e;
+    dv::ArchiveWriter newer("visemes", 3);
+    newer.integer("gestures", 0);
+    e = errorOf(newer.finish());
+    EXPECT_NE(e.find("built by another version of DV Studio (layout 3, this one reads 1 to 2)"), std::string::npos) << e;
+    EXPECT_NE(errorOf("not an archive at all").find("is not a DV Studio model archive"), std::string::npos);
 }
 
 } // namespace

@@ -55,6 +55,13 @@ public:
     // archive, are truncated or damaged, or hold another kind or a version other than
     // `version` ("built by another version of DV Studio; build it again").
     ArchiveReader(std::string_view bytes, std::string_view kind, std::uint32_t version, std::string what);
+    // The same for a reader of several layouts: any version in [oldest, newest] is accepted,
+    // and version() says which one the bytes hold, so the caller reads its fields.
+    ArchiveReader(std::string_view bytes, std::string_view kind, std::uint32_t oldest, std::uint32_t newest,
+                  std::string what);
+
+    // The kind's layout version the bytes were written with.
+    std::uint32_t version() const { return mVersion; }
 
     // Each reads the next field, which must have this name and type. Throws otherwise.
     std::int64_t integer(std::string_view name);
@@ -95,6 +102,7 @@ private:
     std::string_view mPayload;
     std::size_t mPos = 0;
     std::string mWhat;
+    std::uint32_t mVersion = 0;
 };
 
 } // namespace dv

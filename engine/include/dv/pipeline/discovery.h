@@ -153,14 +153,57 @@ struct SweepProjectSummary
     double meanFrames = 0;
     double multiPhoneShare = 0;
     visemes::SweepResult sweep; // kneeK is the chosen k
+    std::int64_t storedSweep = 0; // with SweepProjectOptions::store: its VisemeStore id
 
     std::string briefReport() const;
 };
 
+struct SweepProjectOptions
+{
+    visemes::SweepOptions sweep;
+    std::int64_t run = 0; // 0: the newest
+    // Store the sweep (VisemeStore::addSweep), so the studio's knee plot has it.
+    bool store = false;
+};
+
 // Figure 5 over the run's super-features: Dm and Dn for k = first, first + step, ... and
-// the knee (sweepClusterCounts). Throws dv::Error when options.last is not below the
-// number of gestures.
+// the knee (sweepClusterCounts), stored when options.store (in one transaction, at the
+// end). Throws dv::Error when options.sweep.last is not below the number of gestures.
+SweepProjectSummary sweepProject(Project &project, const SweepProjectOptions &options,
+                                 const ProgressCallback &progress = {});
+// The same, not stored.
 SweepProjectSummary sweepProject(Project &project, const visemes::SweepOptions &options, std::int64_t run = 0,
                                  const ProgressCallback &progress = {});
+
+// The sweep's range fitted to a run of `gestures` gestures: a small corpus has fewer
+// gestures than the paper's range reaches, so `last` is lowered to the largest first +
+// n step below the gesture count. Throws dv::Error when fewer than three values of k remain.
+// Returns whether it lowered `last`.
+bool fitSweepToGestures(visemes::SweepOptions &options, std::int64_t gestures);
+
+struct DiscoverProjectOptions
+{
+    gestures::SegmentOptions segment;
+    SuperFeatureOptions superFeatures; // its run is set to the new one
+    visemes::SweepOptions sweep; // the range is fitted to the gestures (fitSweepToGestures)
+};
+
+struct DiscoverProjectSummary
+{
+    SegmentProjectSummary segment;
+    SuperFeatureSummary superFeatures;
+    SweepProjectSummary sweep; // stored
+    ClusterProjectSummary cluster; // at the knee, stored as the current viseme model
+    bool sweepFitted = false; // the sweep's range was lowered to fit the gestures
+
+    std::string briefReport() const;
+};
+
+// `dvtool discover` in one call: segment, super-features, a stored sweep, and the
+// clustering at its knee stored as the new current viseme model. Progress: segmentation
+// 0-10%, super-features 10-50%, the sweep 50-90%, the clustering the rest. Each step
+// stores at its end, so a cancel or an error keeps the steps before it.
+DiscoverProjectSummary discoverProject(Project &project, const DiscoverProjectOptions &options = {},
+                                       const ProgressCallback &progress = {});
 
 } // namespace dv::pipeline

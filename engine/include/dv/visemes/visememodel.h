@@ -2,6 +2,8 @@
 // The viseme model (§4.5, §5): per viseme its gestures, the phone strings they span, their
 // durations and the median gesture; viseme bigrams in the corpus; Pr(phone | viseme). It
 // is what synthesis searches (§5.1), stored through dv::ArchiveWriter (kind "visemes").
+// A viseme may also carry a name a person gave it; curation (dv/visemes/curation.h) edits
+// models and returns new ones.
 
 #include <dv/visemes/features.h>
 
@@ -29,17 +31,41 @@ struct Viseme
     std::int64_t minFrames = 0, maxFrames = 0, medianFrames = 0; // median: lower middle
 };
 
+// Everything of a viseme model but its gestures: which viseme each gesture is in, each
+// viseme's median gesture and name. Small beside the model (no strings per gesture), so
+// the studio's undo keeps these rather than whole models.
+struct VisemeAssignment
+{
+    std::vector<std::int32_t> labels;  // per gesture, in [0, medoids.size())
+    std::vector<std::int32_t> medoids; // per viseme: a member, or -1 when it has none
+    std::vector<std::string> names;    // per viseme ("" when unnamed), or empty: none named
+
+    bool operator==(const VisemeAssignment &) const = default;
+};
+
 class VisemeModel
 {
 public:
     VisemeModel() = default;
     // `labels[i]` is gesture i's viseme in [0, visemes); `medoids[v]` is viseme v's median
-    // gesture (clusterMedoids), a member of v or -1 for an empty one. Copies what it needs.
-    // Throws dv::Error when the sizes disagree or a label or medoid is out of range.
+    // gesture (clusterMedoids), a member of v or -1 for an empty one; `names` is empty or
+    // one name per viseme ("" for none). Copies what it needs. Throws dv::Error when the
+    // sizes disagree or a label or medoid is out of range.
     VisemeModel(std::vector<GestureInfo> gestures, std::vector<std::int32_t> labels,
-                std::vector<std::int32_t> medoids);
+                std::vector<std::int32_t> medoids, std::vector<std::string> names = {});
 
+    // The assignment of this model, and a model of the same gestures with another one
+    // (checked as the constructor checks; the statistics are computed afresh).
+    VisemeAssignment assignment() const;
+    VisemeModel withAssignment(VisemeAssignment assignment) const;
+
+    // Viseme indices are [0, visemeCount()). A viseme can be empty (a clustering that left
+    // a part empty, or curation that merged it away); it then has no medoid (-1).
     int visemeCount() const { return static_cast<int>(mVisemes.size()); }
+    // Visemes with at least one member.
+    int nonEmptyVisemeCount() const;
+    // The name a person gave viseme v, or "" (the studio then shows "V<v + 1>").
+    const std::string &name(int v) const { return mNames.at(static_cast<std::size_t>(v)); }
     std::size_t gestureCount() const { return mGestures.size(); }
     const Viseme &viseme(int v) const { return mVisemes.at(static_cast<std::size_t>(v)); }
     const GestureInfo &gesture(std::size_t i) const { return mGestures.at(i); }
@@ -56,11 +82,14 @@ public:
     // Every distinct phone, sorted.
     const std::vector<std::string> &phones() const { return mPhones; }
 
-    // The archive (kind "visemes", version kArchiveVersion): gestures, labels, medoids; the
-    // statistics are recomputed when read. Throws dv::Error on damaged or foreign bytes.
+    // The archive (kind "visemes", version kArchiveVersion): gestures, labels, medoids and,
+    // from version 2, names; the statistics are recomputed when read. Version 1 archives
+    // (no names) are still read, their visemes unnamed. Throws dv::Error on damaged or
+    // foreign bytes.
     std::string serialise() const;
     static VisemeModel deserialise(std::string_view bytes);
-    static constexpr std::uint32_t kArchiveVersion = 1;
+    static constexpr std::uint32_t kArchiveVersion = 2;
+    static constexpr std::uint32_t kOldestArchiveVersion = 1;
 
     std::string briefReport() const;
 
@@ -70,6 +99,7 @@ private:
     std::vector<GestureInfo> mGestures;
     std::vector<std::int32_t> mLabels;
     std::vector<Viseme> mVisemes;
+    std::vector<std::string> mNames; // one per viseme
     std::vector<std::string> mPhones;
     std::map<std::pair<int, int>, std::int64_t> mBigrams;
     std::int64_t mBigramTotal = 0;
