@@ -9,6 +9,8 @@ add_library(dv_ui STATIC
   commands/labelcommands.h
   commands/landmarkcommands.cpp
   commands/landmarkcommands.h
+  commands/visemecommands.cpp
+  commands/visemecommands.h
   dialogs/backgroundtask.cpp
   dialogs/backgroundtask.h
   dialogs/importdialog.cpp
@@ -24,6 +26,8 @@ add_library(dv_ui STATIC
   document/modelsfacet.h
   document/projectdocument.cpp
   document/projectdocument.h
+  document/visemesfacet.cpp
+  document/visemesfacet.h
   editors/corpuseditor.cpp
   editors/corpuseditor.h
   editors/editor.cpp
@@ -36,6 +40,10 @@ add_library(dv_ui STATIC
   editors/landmarkseditor.h
   editors/modeleditor.cpp
   editors/modeleditor.h
+  editors/visemecharts.cpp
+  editors/visemecharts.h
+  editors/visemeseditor.cpp
+  editors/visemeseditor.h
   mainwindow/mainwindow.cpp
   mainwindow/mainwindow.h
   mainwindow/recentfiles.cpp
@@ -50,16 +58,24 @@ add_library(dv_ui STATIC
   timeline/timelinerows.h
   timeline/timelinetools.cpp
   timeline/timelinetools.h
+  widgets/barchart.cpp
+  widgets/barchart.h
+  widgets/kneeplot.cpp
+  widgets/kneeplot.h
   widgets/landmarkview.cpp
   widgets/landmarkview.h
   widgets/modelview.cpp
   widgets/modelview.h
+  widgets/phonestrip.cpp
+  widgets/phonestrip.h
   widgets/residualplot.cpp
   widgets/residualplot.h
   widgets/timelineview.cpp
   widgets/timelineview.h
   widgets/videoview.cpp
   widgets/videoview.h
+  widgets/visemegrid.cpp
+  widgets/visemegrid.h
   resources/ui.qrc
 )
 add_library(dv::ui ALIAS dv_ui)

@@ -3,6 +3,7 @@
 #include "document/labelsfacet.h"
 #include "document/landmarksfacet.h"
 #include "document/modelsfacet.h"
+#include "document/visemesfacet.h"
 #include "dv/core/error.h"
 #include "dv/plugin/qtconvert.h"
 #include "dv/store/importer.h"
@@ -19,6 +20,7 @@ ProjectDocument::ProjectDocument(std::unique_ptr<Project> project)
     , mLabels(std::make_unique<LabelsFacet>(*this))
     , mLandmarks(std::make_unique<LandmarksFacet>(*this))
     , mModels(std::make_unique<ModelsFacet>(*this))
+    , mVisemes(std::make_unique<VisemesFacet>(*this))
 {
     reload();
 }
@@ -76,6 +78,7 @@ void ProjectDocument::reload()
     mLandmarks->reload();
     mModels->reload();
     mLabels->reload();
+    mVisemes->reload();
 }
 
 bool ProjectDocument::refuseWhileBusy()

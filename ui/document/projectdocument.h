@@ -5,8 +5,9 @@
 //   labels()     utterances, their tiers, the current utterance and the label selection
 //   landmarks()  the annotated landmark shapes
 //   models()     the newest appearance model and its tracks
+//   visemes()    the viseme model versions, the current one, its sweep of k
 //
-// Gestures, visemes, rigs and curves add facets of their own, the same way. Edits go
+// Gestures, rigs and curves add facets of their own, the same way. Edits go
 // through undo commands, which call a facet's set...() methods; each of those writes to the
 // project file first (one transaction) and only then changes the facet and emits its
 // signal, so what the views show is always what is stored. While a job runs, every edit is
@@ -32,6 +33,7 @@ class LabelsFacet;
 class LandmarksFacet;
 class ModelsFacet;
 class Project;
+class VisemesFacet;
 struct ImportSource;
 struct ImportOptions;
 struct ImportSummary;
@@ -54,6 +56,7 @@ public:
     LabelsFacet &labels() const { return *mLabels; }
     LandmarksFacet &landmarks() const { return *mLandmarks; }
     ModelsFacet &models() const { return *mModels; }
+    VisemesFacet &visemes() const { return *mVisemes; }
 
     // Annotated, tracked and flagged frames of an utterance (zero when none): the corpus
     // table's summary across the facets, kept current by them.
@@ -102,6 +105,7 @@ private:
     std::unique_ptr<LabelsFacet> mLabels;
     std::unique_ptr<LandmarksFacet> mLandmarks;
     std::unique_ptr<ModelsFacet> mModels;
+    std::unique_ptr<VisemesFacet> mVisemes;
 };
 
 } // namespace dv

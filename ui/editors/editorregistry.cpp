@@ -4,6 +4,7 @@
 #include "editors/labellingeditor.h"
 #include "editors/landmarkseditor.h"
 #include "editors/modeleditor.h"
+#include "editors/visemeseditor.h"
 
 namespace dv {
 
@@ -14,6 +15,7 @@ const std::vector<EditorFactory> &editorFactories()
         [](const EditorContext &c) -> Editor * { return new LabellingEditor(c.labelIO, c.parent); },
         [](const EditorContext &c) -> Editor * { return new LandmarksEditor(c.parent); },
         [](const EditorContext &c) -> Editor * { return new ModelEditor(c.parent); },
+        [](const EditorContext &c) -> Editor * { return new VisemesEditor(c.parent); },
     };
     return factories;
 }
