@@ -55,6 +55,8 @@ VisemeCharts::VisemeCharts(std::function<QString(int)> title, QObject *parent)
     auto *scroll = new QScrollArea;
     scroll->setWidgetResizable(true);
     scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setBackgroundRole(QPalette::Base);
+    scroll->setAlignment(Qt::AlignTop);
     scroll->setWidget(mStrings);
     strings->addWidget(scroll, 1);
     mStrings->setPlaceholder(tr("Choose a viseme to see the phone strings of its gestures."));

@@ -43,8 +43,9 @@ namespace {
 
 constexpr int kThumbWidth = 120;
 constexpr int kThumbHeight = 90;
-// Played "with context": this much of the utterance before and after the gesture.
-constexpr double kContextSeconds = 0.5;
+// Played "with context", and shown in the phone strip: this much of the utterance before
+// and after the gesture.
+constexpr double kContextSeconds = 0.35;
 
 QString joinPhones(const std::vector<std::string> &phones)
 {
@@ -171,7 +172,11 @@ QList<QToolBar *> VisemesEditor::toolBars() const
 void VisemesEditor::buildEmptyPage()
 {
     auto *page = new QWidget;
-    auto *layout = new QVBoxLayout(page);
+    auto *outer = new QHBoxLayout(page);
+    auto *column = new QWidget;
+    column->setMaximumWidth(760); // lines a person can read, not the window's width
+    outer->addWidget(column, 1, Qt::AlignLeft);
+    auto *layout = new QVBoxLayout(column);
     layout->setContentsMargins(24, 24, 24, 24);
     mEmptyText->setTextFormat(Qt::RichText);
     layout->addWidget(mEmptyText);
@@ -258,6 +263,9 @@ void VisemesEditor::buildMainPage()
     // Right: the shown viseme's members, and the statistics.
     auto *membersPage = new QWidget;
     auto *m = new QVBoxLayout(membersPage);
+    // Room for the statistics' lines, which the table and the video would squeeze away.
+    mVisemeInfo->setMinimumHeight(3 * mVisemeInfo->fontMetrics().lineSpacing() + 4);
+    mVisemeInfo->setAlignment(Qt::AlignLeft | Qt::AlignTop);
     m->addWidget(mVisemeInfo);
     auto *nameRow = new QHBoxLayout;
     nameRow->addWidget(new QLabel(tr("Name:")));
@@ -307,8 +315,11 @@ void VisemesEditor::buildMainPage()
 
     mTabs->addTab(membersPage, tr("Members"));
     mTabs->addTab(mCharts->phoneStringsPage(), tr("Phone Strings"));
-    mTabs->addTab(mCharts->spreadPage(), tr("Phone Spread (fig. 6)"));
-    mTabs->addTab(mCharts->phonesPerGesturePage(), tr("Phones per Gesture (fig. 7)"));
+    mTabs->setTabToolTip(1, tr("The phone strings the viseme's gestures span, with their counts"));
+    mTabs->addTab(mCharts->spreadPage(), tr("Spread (fig. 6)"));
+    mTabs->setTabToolTip(2, tr("One phone's spread over the visemes, like the paper's figure 6"));
+    mTabs->addTab(mCharts->phonesPerGesturePage(), tr("Span (fig. 7)"));
+    mTabs->setTabToolTip(3, tr("How many phones a gesture spans, like the paper's figure 7"));
     connect(mCharts, &VisemeCharts::visemeClicked, this, [this](int v) { mGrid->setSelection({v}); });
 
     mSplitter->addWidget(left);
@@ -431,7 +442,7 @@ void VisemesEditor::refresh()
         return;
     }
     mStack->setCurrentIndex(1);
-    if (mShown >= m->visemeCount())
+    if (mShown >= m->visemeCount() || (mShown >= 0 && m->viseme(mShown).members.empty()))
         mShown = -1;
 
     // The knee plot.
@@ -453,6 +464,12 @@ void VisemesEditor::refresh()
     mKneeInfo->setText(info);
 
     refreshGrid();
+    // Something to look at from the start: the first viseme.
+    if (mShown < 0 && !mGrid->cells().empty()) {
+        const QSignalBlocker block(mGrid);
+        mShown = mGrid->cells().front().viseme;
+        mGrid->setSelection({mShown});
+    }
     refreshMembers();
     mCharts->setModel(m, mShown);
     updateActions();

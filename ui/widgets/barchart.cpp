@@ -145,7 +145,11 @@ void BarChart::paintEvent(QPaintEvent *)
     QColor grid = text;
     grid.setAlpha(40);
     const double max = maxValue();
-    const double step = niceStep(max, std::max(2, int(r.height() / (2.5 * fm.height()))));
+    double step = niceStep(max, std::max(2, int(r.height() / (2.5 * fm.height()))));
+    // Counts get whole-number ticks.
+    const bool whole = std::all_of(mBars.begin(), mBars.end(), [](const Bar &b) { return b.value == std::floor(b.value); });
+    if (whole)
+        step = std::max(1.0, std::round(step));
     for (double v = 0; v <= max + 1e-9; v += step) {
         const double y = r.bottom() - v / max * r.height();
         p.setPen(QPen(grid, 1));

@@ -149,10 +149,15 @@ void KneePlot::paintEvent(QPaintEvent *)
         p.setPen(QPen(colour, 1.5, style));
         p.drawLine(QPointF(x, r.top()), QPointF(x, r.bottom()));
         p.setPen(colour);
-        const double w = fm.horizontalAdvance(label) + 4;
-        // The label beside the line, on the side with room.
+        const double w = fm.horizontalAdvance(label) + 6;
+        // The label beside the line, on the side with room, over a backing so that the
+        // curves do not run through it.
         const double lx = x + 4 + w < r.right() ? x + 4 : x - 4 - w;
-        p.drawText(QRectF(lx, r.top() + 2 + row * fm.height(), w, fm.height()), Qt::AlignLeft, label);
+        const QRectF box(lx, r.top() + 2 + row * (fm.height() + 2), w, fm.height());
+        QColor backing = palette().color(QPalette::Base);
+        backing.setAlpha(220);
+        p.fillRect(box, backing);
+        p.drawText(box, Qt::AlignCenter, label);
     };
     marker(mKnee, palette().color(QPalette::PlaceholderText), Qt::DashLine, tr("knee k = %1").arg(mKnee), 0);
     marker(mChosen, kChosenColour, Qt::SolidLine, tr("chosen k = %1").arg(mChosen), 1);
@@ -183,8 +188,8 @@ void KneePlot::paintEvent(QPaintEvent *)
     // Legend, above the plot.
     double lx = r.left();
     const double ly = fm.height() * 0.3;
-    for (const auto &[colour, name] : {std::pair{kDmColour, tr("Dm: to the own viseme's median")},
-                                       std::pair{kDnColour, tr("Dn: to the nearest other viseme")}}) {
+    for (const auto &[colour, name] : {std::pair{kDmColour, tr("Dm (own median)")},
+                                       std::pair{kDnColour, tr("Dn (nearest other)")}}) {
         p.setPen(QPen(colour, 3));
         p.drawLine(QPointF(lx, ly + fm.height() / 2.0), QPointF(lx + 18, ly + fm.height() / 2.0));
         p.setPen(text);

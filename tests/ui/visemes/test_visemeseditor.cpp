@@ -62,6 +62,7 @@ private slots:
     void moveAGestureAndRenameAViseme();
     void theChartsFollowTheModel();
     void aProjectWithoutVisemesOffersTheDiscovery();
+    void screenshotsOfALargerProject();
 
 private:
     // Opens a fresh copy of `master` in the window, on the Visemes editor.
@@ -466,6 +467,33 @@ void test_VisemesEditor::aProjectWithoutVisemesOffersTheDiscovery()
     undo();
     QCOMPARE(mEditor->pages()->currentIndex(), 0);
     QVERIFY(mEditor->emptyPageText().contains(QStringLiteral("No viseme model version is current")));
+}
+
+// Screenshots of the editor on a bigger project than the tests build, for people to look
+// at: DV_VISEMES_SCREENSHOT_PROJECT names a discovered project (a copy: opening it
+// upgrades its format). Skipped without it.
+void test_VisemesEditor::screenshotsOfALargerProject()
+{
+    const QString path = qEnvironmentVariable("DV_VISEMES_SCREENSHOT_PROJECT");
+    if (path.isEmpty())
+        QSKIP("DV_VISEMES_SCREENSHOT_PROJECT is not set");
+    QVERIFY(mWindow->openProject(path));
+    mWindow->showEditor(QStringLiteral("visemes"));
+    mEditor->grid()->setTick(1);
+    dvtest::screenshot(mWindow.get(), QStringLiteral("larger-browser"));
+    const std::vector<VisemeGrid::Cell> &cells = mEditor->grid()->cells();
+    QVERIFY(cells.size() > 4);
+    clickViseme(cells[3].viseme);
+    QTableWidget *table = mEditor->members();
+    if (table->rowCount() > 1)
+        QTest::mouseClick(table->viewport(), Qt::LeftButton, {}, table->visualItemRect(table->item(1, 0)).center());
+    dvtest::screenshot(mWindow.get(), QStringLiteral("larger-members"));
+    for (int tab = 1; tab < 4; ++tab) {
+        mEditor->tabs()->setCurrentIndex(tab);
+        dvtest::screenshot(mWindow.get(), QStringLiteral("larger-tab-%1").arg(tab));
+    }
+    clickViseme(cells[5].viseme, Qt::ControlModifier);
+    dvtest::screenshot(mEditor->widget(), QStringLiteral("larger-two-selected"));
 }
 
 QTEST_MAIN(test_VisemesEditor)
