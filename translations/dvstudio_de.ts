@@ -16,6 +16,16 @@
     </message>
 </context>
 <context>
+    <name>dv::ClusterVisemes</name>
+    <message numerus="yes">
+        <source>Cluster into %n Visemes</source>
+        <translation>
+            <numerusform>In %n Visem gruppieren</numerusform>
+            <numerusform>In %n Viseme gruppieren</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>dv::CorpusEditor</name>
     <message>
         <source>Corpus</source>
@@ -258,6 +268,43 @@
     <message>
         <source>Import</source>
         <translation>Import</translation>
+    </message>
+</context>
+<context>
+    <name>dv::KneePlot</name>
+    <message>
+        <source>Click a k to cluster the gestures into that many visemes</source>
+        <translation>Ein k anklicken, um die Gesten in so viele Viseme zu gruppieren</translation>
+    </message>
+    <message>
+        <source>number of visemes k</source>
+        <translation>Zahl der Viseme k</translation>
+    </message>
+    <message>
+        <source>knee k = %1</source>
+        <translation>Knie k = %1</translation>
+    </message>
+    <message>
+        <source>chosen k = %1</source>
+        <translation>gewählt k = %1</translation>
+    </message>
+    <message>
+        <source>Dm (own median)</source>
+        <translation>Dm (eigener Median)</translation>
+    </message>
+    <message>
+        <source>Dn (nearest other)</source>
+        <translation>Dn (nächstes anderes)</translation>
+    </message>
+    <message>
+        <source>k = %1
+Dm %2 (scaled %3)
+Dn %4 (scaled %5)
+Click to cluster into %1 visemes</source>
+        <translation>k = %1
+Dm %2 (skaliert %3)
+Dn %4 (skaliert %5)
+Klicken, um in %1 Viseme zu gruppieren</translation>
     </message>
 </context>
 <context>
@@ -768,6 +815,13 @@
     </message>
 </context>
 <context>
+    <name>dv::MergeVisemes</name>
+    <message>
+        <source>Merge %1 into %2</source>
+        <translation>%1 mit %2 zusammenführen</translation>
+    </message>
+</context>
+<context>
     <name>dv::ModelEditor</name>
     <message>
         <source>&amp;Build Model</source>
@@ -941,10 +995,24 @@
     </message>
 </context>
 <context>
+    <name>dv::MoveGestureToViseme</name>
+    <message>
+        <source>Move Gesture to %1</source>
+        <translation>Geste nach %1 verschieben</translation>
+    </message>
+</context>
+<context>
     <name>dv::MoveLandmarks</name>
     <message>
         <source>Move Landmarks</source>
         <translation>Landmarken verschieben</translation>
+    </message>
+</context>
+<context>
+    <name>dv::PhoneStrip</name>
+    <message>
+        <source>Choose a member to see its phones</source>
+        <translation>Ein Mitglied wählen, um seine Laute zu sehen</translation>
     </message>
 </context>
 <context>
@@ -1026,6 +1094,13 @@
     </message>
 </context>
 <context>
+    <name>dv::RenameViseme</name>
+    <message>
+        <source>Rename %1</source>
+        <translation>%1 umbenennen</translation>
+    </message>
+</context>
+<context>
     <name>dv::ResidualPlot</name>
     <message>
         <source>Not tracked yet</source>
@@ -1093,6 +1168,13 @@
     <message>
         <source>DV Studio projects (*.dvproj)</source>
         <translation>Projekte von DV Studio (*.dvproj)</translation>
+    </message>
+</context>
+<context>
+    <name>dv::SplitViseme</name>
+    <message>
+        <source>Split %1</source>
+        <translation>%1 teilen</translation>
     </message>
 </context>
 <context>
@@ -1251,6 +1333,464 @@
     <message>
         <source>frame %1  ·  %2 s</source>
         <translation>Bild %1  ·  %2 s</translation>
+    </message>
+</context>
+<context>
+    <name>dv::VisemeCharts</name>
+    <message>
+        <source>Choose a viseme to see the phone strings of its gestures.</source>
+        <translation>Ein Visem wählen, um die Lautfolgen seiner Gesten zu sehen.</translation>
+    </message>
+    <message>
+        <source>Phone:</source>
+        <translation>Laut:</translation>
+    </message>
+    <message>
+        <source>The phone whose occurrences are counted in each viseme (the paper&apos;s figure 6 shows /sh/ and /d/)</source>
+        <translation>Der Laut, dessen Vorkommen in jedem Visem gezählt werden (Abbildung 6 des Artikels zeigt /sh/ und /d/)</translation>
+    </message>
+    <message>
+        <source>viseme</source>
+        <translation>Visem</translation>
+    </message>
+    <message>
+        <source>gestures</source>
+        <translation>Gesten</translation>
+    </message>
+    <message>
+        <source>Click a bar to show that viseme</source>
+        <translation>Einen Balken anklicken, um dieses Visem zu zeigen</translation>
+    </message>
+    <message>
+        <source>phones spanned by a gesture</source>
+        <translation>Laute, die eine Geste überspannt</translation>
+    </message>
+    <message>
+        <source>% of gestures</source>
+        <translation>% der Gesten</translation>
+    </message>
+    <message>
+        <source>No viseme shown.</source>
+        <translation>Kein Visem gezeigt.</translation>
+    </message>
+    <message>
+        <source>(no phones)</source>
+        <translation>(keine Laute)</translation>
+    </message>
+    <message>
+        <source>%1 (%2%)</source>
+        <translation>%1 (%2 %)</translation>
+    </message>
+    <message numerus="yes">
+        <source>&lt;b&gt;%1&lt;/b&gt;: %n gesture(s) with %2 different phone strings</source>
+        <translation>
+            <numerusform>&lt;b&gt;%1&lt;/b&gt;: %n Geste mit %2 verschiedenen Lautfolgen</numerusform>
+            <numerusform>&lt;b&gt;%1&lt;/b&gt;: %n Gesten mit %2 verschiedenen Lautfolgen</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>; the %1 most frequent shown</source>
+        <translation>; die %1 häufigsten gezeigt</translation>
+    </message>
+    <message>
+        <source>No viseme model.</source>
+        <translation>Kein Visemmodell.</translation>
+    </message>
+    <message>
+        <source>V%1</source>
+        <translation>V%1</translation>
+    </message>
+    <message numerus="yes">
+        <source>/%1/ is spanned by %n gesture(s), in %2 of the %3 visemes</source>
+        <translation>
+            <numerusform>/%1/ wird von %n Geste überspannt, in %2 der %3 Viseme</numerusform>
+            <numerusform>/%1/ wird von %n Gesten überspannt, in %2 der %3 Viseme</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>; most of them in %1 (%2%)</source>
+        <translation>; die meisten in %1 (%2 %)</translation>
+    </message>
+    <message>
+        <source>A phone spread over many visemes looks different in different contexts (§4.5).</source>
+        <translation>Ein über viele Viseme verteilter Laut sieht in verschiedenen Kontexten verschieden aus (§4.5).</translation>
+    </message>
+    <message>
+        <source>%1+</source>
+        <translation>%1+</translation>
+    </message>
+    <message>
+        <source>%1% of the %2 gestures span two or more phones (the paper: over 90%). Highlighted: two or more.</source>
+        <translation>%1 % der %2 Gesten überspannen zwei oder mehr Laute (im Artikel: über 90 %). Hervorgehoben: zwei oder mehr.</translation>
+    </message>
+</context>
+<context>
+    <name>dv::VisemeGrid</name>
+    <message>
+        <source>no picture</source>
+        <translation>kein Bild</translation>
+    </message>
+    <message>
+        <source>No visemes</source>
+        <translation>Keine Viseme</translation>
+    </message>
+</context>
+<context>
+    <name>dv::VisemesEditor</name>
+    <message>
+        <source>Visemes</source>
+        <translation>Viseme</translation>
+    </message>
+    <message>
+        <source>&amp;Discover Visemes</source>
+        <translation>Viseme &amp;entdecken</translation>
+    </message>
+    <message>
+        <source>&amp;Cluster</source>
+        <translation>&amp;Gruppieren</translation>
+    </message>
+    <message>
+        <source>&amp;Rename</source>
+        <translation>&amp;Umbenennen</translation>
+    </message>
+    <message>
+        <source>&amp;Play Member</source>
+        <translation>Mitglied &amp;abspielen</translation>
+    </message>
+    <message>
+        <source>With context</source>
+        <translation>Mit Kontext</translation>
+    </message>
+    <message>
+        <source>&amp;Move</source>
+        <translation>&amp;Verschieben</translation>
+    </message>
+    <message>
+        <source>Model version: </source>
+        <translation>Modellversion: </translation>
+    </message>
+    <message>
+        <source>The viseme model in use; choosing another is an undoable step</source>
+        <translation>Das verwendete Visemmodell; ein anderes zu wählen lässt sich rückgängig machen</translation>
+    </message>
+    <message>
+        <source>Choose Viseme Model Version %1</source>
+        <translation>Visemmodell-Version %1 wählen</translation>
+    </message>
+    <message>
+        <source>Merge</source>
+        <translation>Zusammenführen</translation>
+    </message>
+    <message>
+        <source>Merge the two selected visemes into the one with the lower number (Ctrl+click selects a second viseme)</source>
+        <translation>Die zwei gewählten Viseme im Visem mit der kleineren Nummer zusammenführen (Strg+Klick wählt ein zweites Visem)</translation>
+    </message>
+    <message>
+        <source>Split</source>
+        <translation>Teilen</translation>
+    </message>
+    <message>
+        <source>Split the selected viseme in two by re-clustering its gestures (2-means)</source>
+        <translation>Das gewählte Visem in zwei teilen, indem seine Gesten neu gruppiert werden (2-Means)</translation>
+    </message>
+    <message>
+        <source>Discovery</source>
+        <translation>Entdeckung</translation>
+    </message>
+    <message>
+        <source>The sweep&apos;s smallest number of visemes (the paper: 40)</source>
+        <translation>Die kleinste Zahl der Viseme im Durchlauf (im Artikel: 40)</translation>
+    </message>
+    <message>
+        <source>The sweep&apos;s largest number of visemes (the paper: 600); lowered to below the number of gestures</source>
+        <translation>Die größte Zahl der Viseme im Durchlauf (im Artikel: 600); unter die Zahl der Gesten gesenkt</translation>
+    </message>
+    <message>
+        <source>The step of k (the paper: 5)</source>
+        <translation>Die Schrittweite von k (im Artikel: 5)</translation>
+    </message>
+    <message>
+        <source>to</source>
+        <translation>bis</translation>
+    </message>
+    <message>
+        <source>in steps of</source>
+        <translation>in Schritten von</translation>
+    </message>
+    <message>
+        <source>Sweep k from:</source>
+        <translation>k durchlaufen von:</translation>
+    </message>
+    <message>
+        <source>kNN graph + METIS (the paper&apos;s graph method)</source>
+        <translation>kNN-Graph + METIS (die Graphmethode des Artikels)</translation>
+    </message>
+    <message>
+        <source>k-means++ (baseline)</source>
+        <translation>k-means++ (Vergleichsverfahren)</translation>
+    </message>
+    <message>
+        <source>Clustering:</source>
+        <translation>Gruppierung:</translation>
+    </message>
+    <message>
+        <source>Segment, compute the super-features, sweep k and cluster at the knee, in the background (as &apos;dvtool discover&apos;)</source>
+        <translation>Segmentieren, die Super-Merkmale berechnen, k durchlaufen und am Knie gruppieren, im Hintergrund (wie »dvtool discover«)</translation>
+    </message>
+    <message>
+        <source>Number of visemes (figure 5)</source>
+        <translation>Zahl der Viseme (Abbildung 5)</translation>
+    </message>
+    <message>
+        <source>Cluster into</source>
+        <translation>Gruppieren in</translation>
+    </message>
+    <message>
+        <source>Any number of visemes, also one the sweep did not measure</source>
+        <translation>Jede Zahl von Visemen, auch eine, die der Durchlauf nicht gemessen hat</translation>
+    </message>
+    <message>
+        <source>visemes</source>
+        <translation>Viseme</translation>
+    </message>
+    <message>
+        <source>Visemes: each one&apos;s median gesture</source>
+        <translation>Viseme: die Mediangeste jedes einzelnen</translation>
+    </message>
+    <message>
+        <source>Name:</source>
+        <translation>Name:</translation>
+    </message>
+    <message>
+        <source>a name for this viseme</source>
+        <translation>ein Name für dieses Visem</translation>
+    </message>
+    <message>
+        <source>Utterance</source>
+        <translation>Äußerung</translation>
+    </message>
+    <message>
+        <source>Frames</source>
+        <translation>Bilder</translation>
+    </message>
+    <message>
+        <source>Length</source>
+        <translation>Länge</translation>
+    </message>
+    <message>
+        <source>Phones</source>
+        <translation>Laute</translation>
+    </message>
+    <message>
+        <source>The gestures of the viseme; the median gesture in bold. Double-click plays one.</source>
+        <translation>Die Gesten des Visems; die Mediangeste fett. Doppelklick spielt eine ab.</translation>
+    </message>
+    <message>
+        <source>Play the selected gesture from its own video</source>
+        <translation>Die gewählte Geste aus ihrem eigenen Video abspielen</translation>
+    </message>
+    <message>
+        <source>Move to:</source>
+        <translation>Verschieben nach:</translation>
+    </message>
+    <message>
+        <source>The viseme the selected gesture goes to</source>
+        <translation>Das Visem, in das die gewählte Geste kommt</translation>
+    </message>
+    <message>
+        <source>Move the selected gesture to that viseme</source>
+        <translation>Die gewählte Geste in dieses Visem verschieben</translation>
+    </message>
+    <message>
+        <source>Members</source>
+        <translation>Mitglieder</translation>
+    </message>
+    <message>
+        <source>Phone Strings</source>
+        <translation>Lautfolgen</translation>
+    </message>
+    <message>
+        <source>The phone strings the viseme&apos;s gestures span, with their counts</source>
+        <translation>Die Lautfolgen, die die Gesten des Visems überspannen, mit ihrer Anzahl</translation>
+    </message>
+    <message>
+        <source>Spread (fig. 6)</source>
+        <translation>Verteilung (Abb. 6)</translation>
+    </message>
+    <message>
+        <source>One phone&apos;s spread over the visemes, like the paper&apos;s figure 6</source>
+        <translation>Die Verteilung eines Lauts über die Viseme, wie Abbildung 6 des Artikels</translation>
+    </message>
+    <message>
+        <source>Span (fig. 7)</source>
+        <translation>Umfang (Abb. 7)</translation>
+    </message>
+    <message>
+        <source>How many phones a gesture spans, like the paper&apos;s figure 7</source>
+        <translation>Wie viele Laute eine Geste überspannt, wie Abbildung 7 des Artikels</translation>
+    </message>
+    <message>
+        <source>Choose a member to see it</source>
+        <translation>Ein Mitglied wählen, um es zu sehen</translation>
+    </message>
+    <message>
+        <source>V%1</source>
+        <translation>V%1</translation>
+    </message>
+    <message>
+        <source>%1 “%2”</source>
+        <translation>%1 »%2«</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1: %n visemes by %2, discovery run %3</source>
+        <translation>
+            <numerusform>%1: %n Visem durch %2, Entdeckungslauf %3</numerusform>
+            <numerusform>%1: %n Viseme durch %2, Entdeckungslauf %3</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>No project is open.</source>
+        <translation>Kein Projekt ist geöffnet.</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;The current viseme model cannot be used.&lt;/b&gt; %1&lt;br&gt;Choose another version in the toolbar, or discover the visemes again.</source>
+        <translation>&lt;b&gt;Das aktuelle Visemmodell ist nicht verwendbar.&lt;/b&gt; %1&lt;br&gt;Eine andere Version in der Werkzeugleiste wählen oder die Viseme neu entdecken.</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;No viseme model version is current.&lt;/b&gt; Choose one in the toolbar, or discover the visemes again.</source>
+        <translation>&lt;b&gt;Keine Version des Visemmodells ist aktuell.&lt;/b&gt; Eine in der Werkzeugleiste wählen oder die Viseme neu entdecken.</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;&lt;b&gt;This project has no dynamic visemes yet.&lt;/b&gt;&lt;/p&gt;&lt;p&gt;Discovery cuts every tracked utterance into visual gestures at the minima of the speed of its AAM parameters (§4.2), trains a background HMM and computes each gesture&apos;s super-feature (§4.3), sweeps the number of visemes k, and clusters the gestures at the knee of the sweep (§4.4). It runs in the background and can be cancelled; on the command line it is &lt;tt&gt;dvtool discover PROJECT&lt;/tt&gt;.&lt;/p&gt;&lt;p&gt;The utterances must be tracked first: build an appearance model in the Model editor and track in the Landmarks editor.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;&lt;b&gt;Dieses Projekt hat noch keine dynamischen Viseme.&lt;/b&gt;&lt;/p&gt;&lt;p&gt;Die Entdeckung schneidet jede verfolgte Äußerung an den Minima der Geschwindigkeit ihrer AAM-Parameter in visuelle Gesten (§4.2), trainiert ein Hintergrund-HMM und berechnet das Super-Merkmal jeder Geste (§4.3), durchläuft die Zahl der Viseme k und gruppiert die Gesten am Knie des Durchlaufs (§4.4). Sie läuft im Hintergrund und lässt sich abbrechen; auf der Kommandozeile ist sie &lt;tt&gt;dvtool discover PROJEKT&lt;/tt&gt;.&lt;/p&gt;&lt;p&gt;Die Äußerungen müssen zuerst verfolgt sein: ein Erscheinungsmodell im Modell-Editor bauen und im Landmarken-Editor verfolgen.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>No sweep of k is stored for this discovery run. Run &apos;dvtool cluster PROJECT --sweep 40:600:5&apos;, or discover again, to see the knee.</source>
+        <translation>Für diesen Entdeckungslauf ist kein Durchlauf von k gespeichert. »dvtool cluster PROJEKT --sweep 40:600:5« ausführen oder neu entdecken, um das Knie zu sehen.</translation>
+    </message>
+    <message>
+        <source>Current model: k = %1 by %2.</source>
+        <translation>Aktuelles Modell: k = %1 durch %2.</translation>
+    </message>
+    <message>
+        <source>The sweep&apos;s knee: k = %1 (Kneedle on Dm).</source>
+        <translation>Das Knie des Durchlaufs: k = %1 (Kneedle auf Dm).</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n gesture(s)</source>
+        <translation>
+            <numerusform>%n Geste</numerusform>
+            <numerusform>%n Gesten</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n visemes of %1 gestures.</source>
+        <translation>
+            <numerusform>%n Visem aus %1 Gesten.</numerusform>
+            <numerusform>%n Viseme aus %1 Gesten.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>(%n emptied by merging or moving, not shown.)</source>
+        <translation>
+            <numerusform>(%n durch Zusammenführen oder Verschieben geleert, nicht gezeigt.)</numerusform>
+            <numerusform>(%n durch Zusammenführen oder Verschieben geleert, nicht gezeigt.)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Click one to see its members; Ctrl+click a second to merge them.</source>
+        <translation>Eines anklicken, um seine Mitglieder zu sehen; Strg+Klick auf ein zweites, um sie zusammenzuführen.</translation>
+    </message>
+    <message>
+        <source>Choose a viseme in the grid.</source>
+        <translation>Ein Visem im Raster wählen.</translation>
+    </message>
+    <message numerus="yes">
+        <source>&lt;b&gt;%1&lt;/b&gt;: %n gesture(s)</source>
+        <translation>
+            <numerusform>&lt;b&gt;%1&lt;/b&gt;: %n Geste</numerusform>
+            <numerusform>&lt;b&gt;%1&lt;/b&gt;: %n Gesten</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>, %1 ± %2 frames (%3 to %4, median %5)</source>
+        <translation>, %1 ± %2 Bilder (%3 bis %4, Median %5)</translation>
+    </message>
+    <message>
+        <source>%1 %2%</source>
+        <translation>%1 %2 %</translation>
+    </message>
+    <message>
+        <source>Pr(phone | viseme): %1</source>
+        <translation>Pr(Laut | Visem): %1</translation>
+    </message>
+    <message>
+        <source>%1–%2</source>
+        <translation>%1–%2</translation>
+    </message>
+    <message>
+        <source>The median gesture: the viseme&apos;s thumbnail</source>
+        <translation>Die Mediangeste: das Vorschaubild des Visems</translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <source>The utterance %1 is no longer in the project</source>
+        <translation>Die Äußerung %1 ist nicht mehr im Projekt</translation>
+    </message>
+    <message>
+        <source>%1 has no video</source>
+        <translation>%1 hat kein Video</translation>
+    </message>
+    <message numerus="yes">
+        <source>Clustering the gestures into %n visemes...</source>
+        <translation>
+            <numerusform>Die Gesten werden in %n Visem gruppiert …</numerusform>
+            <numerusform>Die Gesten werden in %n Viseme gruppiert …</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Clustering was cancelled; nothing was stored.</source>
+        <translation>Die Gruppierung wurde abgebrochen; nichts wurde gespeichert.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Clustered into %n visemes: model version %1, now the current one.</source>
+        <translation>
+            <numerusform>In %n Visem gruppiert: Modellversion %1, jetzt die aktuelle.</numerusform>
+            <numerusform>In %n Viseme gruppiert: Modellversion %1, jetzt die aktuelle.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Discovering the visemes...</source>
+        <translation>Die Viseme werden entdeckt …</translation>
+    </message>
+    <message>
+        <source>Discovery was cancelled; the steps it finished are kept, the rest was not stored.</source>
+        <translation>Die Entdeckung wurde abgebrochen; ihre fertigen Schritte bleiben, der Rest wurde nicht gespeichert.</translation>
+    </message>
+    <message>
+        <source>Discover Visemes</source>
+        <translation>Viseme entdecken</translation>
+    </message>
+    <message numerus="yes">
+        <source>Discovered %1 gestures and clustered them into %n visemes at the knee.</source>
+        <translation>
+            <numerusform>%1 Gesten entdeckt und am Knie in %n Visem gruppiert.</numerusform>
+            <numerusform>%1 Gesten entdeckt und am Knie in %n Viseme gruppiert.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Play a moment of the utterance before and after the gesture too</source>
+        <translation>Auch einen Augenblick der Äußerung vor und nach der Geste abspielen</translation>
+    </message>
+</context>
+<context>
+    <name>dv::VisemesFacet</name>
+    <message>
+        <source>The appearance model %1 cannot draw the visemes: %2</source>
+        <translation>Das Erscheinungsmodell %1 kann die Viseme nicht zeichnen: %2</translation>
     </message>
 </context>
 <context>
@@ -1992,10 +2532,6 @@
         <translation>Die Super-Merkmale zu dynamischen Visemen gruppieren, oder k durchlaufen und das Knie finden</translation>
     </message>
     <message>
-        <source>With --k, partitions the kNN similarity graph of the run&apos;s super-features into K visemes with METIS (or k-means++), prints Dm, Dn and phone-context purity, and stores the viseme model as the project&apos;s new current version. With --sweep (the paper: 40:600:5), measures Dm and Dn for every k of the range and prints the knee (Kneedle) (§4.4).</source>
-        <translation>Mit --k wird der kNN-Ähnlichkeitsgraph der Super-Merkmale des Laufs mit METIS (oder k-means++) in K Viseme zerlegt, Dm, Dn und die Lautkontext-Reinheit ausgegeben und das Visemmodell als neue aktuelle Version des Projekts gespeichert. Mit --sweep (im Artikel: 40:600:5) werden Dm und Dn für jedes k des Bereichs gemessen und das Knie (Kneedle) ausgegeben (§4.4).</translation>
-    </message>
-    <message>
         <source>Number of visemes</source>
         <translation>Zahl der Viseme</translation>
     </message>
@@ -2048,16 +2584,24 @@
         <translation>Die Versionen des Visemmodells auflisten, die aktuelle zeigen oder eine andere wählen</translation>
     </message>
     <message>
-        <source>Lists every stored viseme model version (the current one marked with *). With --json, also the current model: per viseme its members, duration, median gesture and phone strings. With --current N, makes version N the current one.</source>
-        <translation>Listet jede gespeicherte Version des Visemmodells (die aktuelle mit * markiert). Mit --json auch das aktuelle Modell: je Visem seine Mitglieder, Dauer, Mediangeste und Lautfolgen. Mit --current N wird Version N die aktuelle.</translation>
-    </message>
-    <message>
         <source>Print JSON</source>
         <translation>Als JSON ausgeben</translation>
     </message>
     <message>
         <source>Make version N the current one</source>
         <translation>Version N zur aktuellen machen</translation>
+    </message>
+    <message>
+        <source>sweep %1: k = %2 to %3 in steps of %4 by %5 over discovery run %6; knee k = %7</source>
+        <translation>Durchlauf %1: k = %2 bis %3 in Schritten von %4 durch %5 über Entdeckungslauf %6; Knie k = %7</translation>
+    </message>
+    <message>
+        <source>With --k, partitions the kNN similarity graph of the run&apos;s super-features into K visemes with METIS (or k-means++), prints Dm, Dn and phone-context purity, and stores the viseme model as the project&apos;s new current version. With --sweep (the paper: 40:600:5), measures Dm and Dn for every k of the range, prints the knee (Kneedle) (§4.4) and stores the sweep for the studio&apos;s knee plot.</source>
+        <translation>Mit --k wird der kNN-Ähnlichkeitsgraph der Super-Merkmale des Laufs mit METIS (oder k-means++) in K Viseme zerlegt, Dm, Dn und die Lautkontext-Reinheit ausgegeben und das Visemmodell als neue aktuelle Version des Projekts gespeichert. Mit --sweep (im Artikel: 40:600:5) werden Dm und Dn für jedes k des Bereichs gemessen, das Knie (Kneedle) ausgegeben (§4.4) und der Durchlauf für das Kniediagramm des Studios gespeichert.</translation>
+    </message>
+    <message>
+        <source>Lists every stored viseme model version (the current one marked with *) and every stored sweep of k. With --json, also the current model: per viseme its name, members, duration, median gesture and phone strings. With --current N, makes version N the current one.</source>
+        <translation>Listet jede gespeicherte Version des Visemmodells (die aktuelle mit * markiert) und jeden gespeicherten Durchlauf von k. Mit --json auch das aktuelle Modell: je Visem sein Name, seine Mitglieder, Dauer, Mediangeste und Lautfolgen. Mit --current N wird Version N die aktuelle.</translation>
     </message>
 </context>
 <context>

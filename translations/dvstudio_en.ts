@@ -16,6 +16,16 @@
     </message>
 </context>
 <context>
+    <name>dv::ClusterVisemes</name>
+    <message numerus="yes">
+        <source>Cluster into %n Visemes</source>
+        <translation>
+            <numerusform>Cluster into %n Viseme</numerusform>
+            <numerusform>Cluster into %n Visemes</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>dv::CorpusEditor</name>
     <message>
         <source>Corpus</source>
@@ -257,6 +267,40 @@
     </message>
     <message>
         <source>Import</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>dv::KneePlot</name>
+    <message>
+        <source>Click a k to cluster the gestures into that many visemes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>number of visemes k</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>knee k = %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>chosen k = %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Dm (own median)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Dn (nearest other)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>k = %1
+Dm %2 (scaled %3)
+Dn %4 (scaled %5)
+Click to cluster into %1 visemes</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -768,6 +812,13 @@
     </message>
 </context>
 <context>
+    <name>dv::MergeVisemes</name>
+    <message>
+        <source>Merge %1 into %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>dv::ModelEditor</name>
     <message>
         <source>&amp;Build Model</source>
@@ -941,9 +992,23 @@
     </message>
 </context>
 <context>
+    <name>dv::MoveGestureToViseme</name>
+    <message>
+        <source>Move Gesture to %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>dv::MoveLandmarks</name>
     <message>
         <source>Move Landmarks</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>dv::PhoneStrip</name>
+    <message>
+        <source>Choose a member to see its phones</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1026,6 +1091,13 @@
     </message>
 </context>
 <context>
+    <name>dv::RenameViseme</name>
+    <message>
+        <source>Rename %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>dv::ResidualPlot</name>
     <message>
         <source>Not tracked yet</source>
@@ -1092,6 +1164,13 @@
     </message>
     <message>
         <source>DV Studio projects (*.dvproj)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>dv::SplitViseme</name>
+    <message>
+        <source>Split %1</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1250,6 +1329,464 @@
     </message>
     <message>
         <source>frame %1  ·  %2 s</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>dv::VisemeCharts</name>
+    <message>
+        <source>Choose a viseme to see the phone strings of its gestures.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Phone:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The phone whose occurrences are counted in each viseme (the paper&apos;s figure 6 shows /sh/ and /d/)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>viseme</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>gestures</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Click a bar to show that viseme</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>phones spanned by a gesture</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>% of gestures</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No viseme shown.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>(no phones)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (%2%)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>&lt;b&gt;%1&lt;/b&gt;: %n gesture(s) with %2 different phone strings</source>
+        <translation>
+            <numerusform>&lt;b&gt;%1&lt;/b&gt;: %n gesture with %2 different phone strings</numerusform>
+            <numerusform>&lt;b&gt;%1&lt;/b&gt;: %n gestures with %2 different phone strings</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>; the %1 most frequent shown</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No viseme model.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>V%1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>/%1/ is spanned by %n gesture(s), in %2 of the %3 visemes</source>
+        <translation>
+            <numerusform>/%1/ is spanned by %n gesture, in %2 of the %3 visemes</numerusform>
+            <numerusform>/%1/ is spanned by %n gestures, in %2 of the %3 visemes</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>; most of them in %1 (%2%)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A phone spread over many visemes looks different in different contexts (§4.5).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1+</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1% of the %2 gestures span two or more phones (the paper: over 90%). Highlighted: two or more.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>dv::VisemeGrid</name>
+    <message>
+        <source>no picture</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No visemes</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>dv::VisemesEditor</name>
+    <message>
+        <source>Visemes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Discover Visemes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Cluster</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Rename</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Play Member</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>With context</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Move</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Model version: </source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The viseme model in use; choosing another is an undoable step</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose Viseme Model Version %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Merge</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Merge the two selected visemes into the one with the lower number (Ctrl+click selects a second viseme)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Split</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Split the selected viseme in two by re-clustering its gestures (2-means)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Discovery</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The sweep&apos;s smallest number of visemes (the paper: 40)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The sweep&apos;s largest number of visemes (the paper: 600); lowered to below the number of gestures</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The step of k (the paper: 5)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>to</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>in steps of</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sweep k from:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>kNN graph + METIS (the paper&apos;s graph method)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>k-means++ (baseline)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Clustering:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Segment, compute the super-features, sweep k and cluster at the knee, in the background (as &apos;dvtool discover&apos;)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Number of visemes (figure 5)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cluster into</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Any number of visemes, also one the sweep did not measure</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>visemes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Visemes: each one&apos;s median gesture</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Name:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a name for this viseme</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Utterance</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Frames</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Length</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Phones</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The gestures of the viseme; the median gesture in bold. Double-click plays one.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Play the selected gesture from its own video</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Move to:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The viseme the selected gesture goes to</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Move the selected gesture to that viseme</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Members</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Phone Strings</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The phone strings the viseme&apos;s gestures span, with their counts</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Spread (fig. 6)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>One phone&apos;s spread over the visemes, like the paper&apos;s figure 6</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Span (fig. 7)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>How many phones a gesture spans, like the paper&apos;s figure 7</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose a member to see it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>V%1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 “%2”</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%1: %n visemes by %2, discovery run %3</source>
+        <translation>
+            <numerusform>%1: %n viseme by %2, discovery run %3</numerusform>
+            <numerusform>%1: %n visemes by %2, discovery run %3</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>No project is open.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;The current viseme model cannot be used.&lt;/b&gt; %1&lt;br&gt;Choose another version in the toolbar, or discover the visemes again.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;No viseme model version is current.&lt;/b&gt; Choose one in the toolbar, or discover the visemes again.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;&lt;b&gt;This project has no dynamic visemes yet.&lt;/b&gt;&lt;/p&gt;&lt;p&gt;Discovery cuts every tracked utterance into visual gestures at the minima of the speed of its AAM parameters (§4.2), trains a background HMM and computes each gesture&apos;s super-feature (§4.3), sweeps the number of visemes k, and clusters the gestures at the knee of the sweep (§4.4). It runs in the background and can be cancelled; on the command line it is &lt;tt&gt;dvtool discover PROJECT&lt;/tt&gt;.&lt;/p&gt;&lt;p&gt;The utterances must be tracked first: build an appearance model in the Model editor and track in the Landmarks editor.&lt;/p&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No sweep of k is stored for this discovery run. Run &apos;dvtool cluster PROJECT --sweep 40:600:5&apos;, or discover again, to see the knee.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Current model: k = %1 by %2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The sweep&apos;s knee: k = %1 (Kneedle on Dm).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%n gesture(s)</source>
+        <translation>
+            <numerusform>%n gesture</numerusform>
+            <numerusform>%n gestures</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n visemes of %1 gestures.</source>
+        <translation>
+            <numerusform>%n viseme of %1 gestures.</numerusform>
+            <numerusform>%n visemes of %1 gestures.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>(%n emptied by merging or moving, not shown.)</source>
+        <translation>
+            <numerusform>(%n emptied by merging or moving, not shown.)</numerusform>
+            <numerusform>(%n emptied by merging or moving, not shown.)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Click one to see its members; Ctrl+click a second to merge them.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose a viseme in the grid.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>&lt;b&gt;%1&lt;/b&gt;: %n gesture(s)</source>
+        <translation>
+            <numerusform>&lt;b&gt;%1&lt;/b&gt;: %n gesture</numerusform>
+            <numerusform>&lt;b&gt;%1&lt;/b&gt;: %n gestures</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>, %1 ± %2 frames (%3 to %4, median %5)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 %2%</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pr(phone | viseme): %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1–%2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The median gesture: the viseme&apos;s thumbnail</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The utterance %1 is no longer in the project</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 has no video</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Clustering the gestures into %n visemes...</source>
+        <translation>
+            <numerusform>Clustering the gestures into %n viseme...</numerusform>
+            <numerusform>Clustering the gestures into %n visemes...</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Clustering was cancelled; nothing was stored.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Clustered into %n visemes: model version %1, now the current one.</source>
+        <translation>
+            <numerusform>Clustered into %n viseme: model version %1, now the current one.</numerusform>
+            <numerusform>Clustered into %n visemes: model version %1, now the current one.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Discovering the visemes...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Discovery was cancelled; the steps it finished are kept, the rest was not stored.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Discover Visemes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Discovered %1 gestures and clustered them into %n visemes at the knee.</source>
+        <translation>
+            <numerusform>Discovered %1 gestures and clustered them into %n viseme at the knee.</numerusform>
+            <numerusform>Discovered %1 gestures and clustered them into %n visemes at the knee.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Play a moment of the utterance before and after the gesture too</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>dv::VisemesFacet</name>
+    <message>
+        <source>The appearance model %1 cannot draw the visemes: %2</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -2016,10 +2553,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>With --k, partitions the kNN similarity graph of the run&apos;s super-features into K visemes with METIS (or k-means++), prints Dm, Dn and phone-context purity, and stores the viseme model as the project&apos;s new current version. With --sweep (the paper: 40:600:5), measures Dm and Dn for every k of the range and prints the knee (Kneedle) (§4.4).</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Number of visemes</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2033,10 +2566,6 @@
     </message>
     <message>
         <source>List the viseme model versions, show the current one, or choose another</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Lists every stored viseme model version (the current one marked with *). With --json, also the current model: per viseme its members, duration, median gesture and phone strings. With --current N, makes version N the current one.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -2057,6 +2586,18 @@
     </message>
     <message>
         <source>Runs segment, superfeatures, cluster --sweep and cluster --k at the knee on a tracked project, with the defaults of each, and prints each step&apos;s report.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sweep %1: k = %2 to %3 in steps of %4 by %5 over discovery run %6; knee k = %7</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>With --k, partitions the kNN similarity graph of the run&apos;s super-features into K visemes with METIS (or k-means++), prints Dm, Dn and phone-context purity, and stores the viseme model as the project&apos;s new current version. With --sweep (the paper: 40:600:5), measures Dm and Dn for every k of the range, prints the knee (Kneedle) (§4.4) and stores the sweep for the studio&apos;s knee plot.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Lists every stored viseme model version (the current one marked with *) and every stored sweep of k. With --json, also the current model: per viseme its name, members, duration, median gesture and phone strings. With --current N, makes version N the current one.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

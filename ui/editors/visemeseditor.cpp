@@ -300,7 +300,7 @@ void VisemesEditor::buildMainPage()
     mPlay->setToolTip(tr("Play the selected gesture from its own video"));
     connect(mPlay, &QPushButton::clicked, this, [this] { playMember(); });
     playRow->addWidget(mPlay);
-    mContext->setToolTip(tr("Play half a second before and after the gesture too"));
+    mContext->setToolTip(tr("Play a moment of the utterance before and after the gesture too"));
     playRow->addWidget(mContext);
     playRow->addStretch(1);
     playRow->addWidget(new QLabel(tr("Move to:")));
