@@ -478,7 +478,8 @@ void test_Dvtool::discoveryOnTrackedSample(const QString &project)
     QVERIFY2(r.out.contains(QStringLiteral("* version 1: 8 visemes by metis-kway from discovery run 1")), qPrintable(r.out));
     QVERIFY2(r.out.contains(QStringLiteral("\n  version 2: ")), qPrintable(r.out));
     QVERIFY2(r.out.contains(QStringLiteral("sweep 1: k = 4 to 40 in steps of 4 by metis-kway over discovery run 1; "
-                                           "knee k = %1\n").arg(knee)),
+                                           "knee k = %1\n")
+                                .arg(knee)),
              qPrintable(r.out));
     r = dvtool({QStringLiteral("visemes"), project, QStringLiteral("--current"), QStringLiteral("9")});
     QCOMPARE(r.code, 1);

@@ -10,8 +10,7 @@ namespace dv {
 
 VisemesFacet::VisemesFacet(ProjectDocument &document)
     : mDocument(document)
-{
-}
+{ }
 
 VisemesFacet::~VisemesFacet() = default;
 
@@ -130,9 +129,8 @@ const aam::AamModel *VisemesFacet::trackModel()
             mTrackModel = std::make_unique<aam::AamModel>(
                 aam::AamModel::deserialize(ModelStore(mDocument.project()).modelData(v->trackModel)));
         } catch (const Error &e) {
-            mDocument.reportError(tr("The appearance model %1 cannot draw the visemes: %2")
-                                      .arg(v->trackModel)
-                                      .arg(toQString(e.what())));
+            mDocument.reportError(
+                tr("The appearance model %1 cannot draw the visemes: %2").arg(v->trackModel).arg(toQString(e.what())));
         }
     }
     return mTrackModel.get();

@@ -180,8 +180,8 @@ void VisemeCharts::fillSpread()
         text += tr("; most of them in %1 (%2%)")
                     .arg(mTitle(best).toHtmlEscaped())
                     .arg(100.0 * double(bestCount) / double(std::max<std::int64_t>(1, total)), 0, 'f', 0);
-    mSpreadSummary->setText(text + QLatin1Char('.') + QStringLiteral(" ") +
-                            tr("A phone spread over many visemes looks different in different contexts (§4.5)."));
+    mSpreadSummary->setText(text + QLatin1Char('.') + QStringLiteral(" ")
+                            + tr("A phone spread over many visemes looks different in different contexts (§4.5)."));
     mSpread->setBars(std::move(bars));
 }
 

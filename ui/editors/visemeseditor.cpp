@@ -308,8 +308,9 @@ void VisemesEditor::buildMainPage()
     mMoveTarget->setSizeAdjustPolicy(QComboBox::AdjustToContents);
     playRow->addWidget(mMoveTarget);
     mMoveButton->setToolTip(tr("Move the selected gesture to that viseme"));
-    connect(mMoveButton, &QPushButton::clicked, this,
-            [this] { moveSelectedMember(mMoveTarget->currentData().isValid() ? mMoveTarget->currentData().toInt() : -1); });
+    connect(mMoveButton, &QPushButton::clicked, this, [this] {
+        moveSelectedMember(mMoveTarget->currentData().isValid() ? mMoveTarget->currentData().toInt() : -1);
+    });
     playRow->addWidget(mMoveButton);
     m->addLayout(playRow);
 
@@ -545,8 +546,8 @@ void VisemesEditor::refreshMembers()
     const visemes::VisemeModel *m = mDocument ? mDocument->visemes().model() : nullptr;
     const QSignalBlocker block(mMembers);
     const int keepRow = mMembers->currentRow();
-    const std::int32_t keepGesture =
-        keepRow >= 0 && mMembers->item(keepRow, 0) ? mMembers->item(keepRow, 0)->data(Qt::UserRole).toInt() : -1;
+    const std::int32_t keepGesture
+        = keepRow >= 0 && mMembers->item(keepRow, 0) ? mMembers->item(keepRow, 0)->data(Qt::UserRole).toInt() : -1;
     mMembers->setRowCount(0);
     mMoveTarget->clear();
     if (!m || mShown < 0) {
@@ -560,7 +561,8 @@ void VisemesEditor::refreshMembers()
         const QSignalBlocker blockName(mName);
         mName->setText(toQString(m->name(mShown)));
     }
-    QString info = tr("<b>%1</b>: %n gesture(s)", nullptr, int(v.members.size())).arg(visemeTitle(mShown).toHtmlEscaped());
+    QString info
+        = tr("<b>%1</b>: %n gesture(s)", nullptr, int(v.members.size())).arg(visemeTitle(mShown).toHtmlEscaped());
     if (!v.members.empty()) {
         info += tr(", %1 \u00b1 %2 frames (%3 to %4, median %5)")
                     .arg(v.meanFrames, 0, 'f', 1)
@@ -577,7 +579,8 @@ void VisemesEditor::refreshMembers()
         QStringList top;
         for (std::size_t i = 0; i < std::min<std::size_t>(5, phones.size()); ++i)
             top << tr("%1 %2%").arg(toQString(phones[i].second)).arg(100 * phones[i].first, 0, 'f', 0);
-        info += QStringLiteral("<br>") + tr("Pr(phone | viseme): %1").arg(top.join(QStringLiteral(", ")).toHtmlEscaped());
+        info += QStringLiteral("<br>")
+            + tr("Pr(phone | viseme): %1").arg(top.join(QStringLiteral(", ")).toHtmlEscaped());
     }
     mVisemeInfo->setText(info);
     int select = v.members.empty() ? -1 : 0;
@@ -643,8 +646,8 @@ void VisemesEditor::showMember(int row)
             const Interval &iv = t.intervals[std::size_t(i)];
             if (iv.end <= from || iv.start >= to || iv.label.empty())
                 continue;
-            phones.push_back({toQString(iv.label), iv.start, iv.end,
-                              std::find(inside.begin(), inside.end(), i) != inside.end()});
+            phones.push_back(
+                {toQString(iv.label), iv.start, iv.end, std::find(inside.begin(), inside.end(), i) != inside.end()});
         }
     }
     mPhones->setPhones(std::move(phones), from, to, start, end);
@@ -705,8 +708,8 @@ bool VisemesEditor::chooseK(int k)
     // The method of the sweep the k was read from, else of the model in use.
     const StoredSweep *sweep = facet.sweep();
     const std::string method = sweep ? sweep->method : cur ? cur->method : std::string();
-    const visemes::ClusterMethod how =
-        method == "kmeans++" ? visemes::ClusterMethod::KMeans : visemes::ClusterMethod::Graph;
+    const visemes::ClusterMethod how
+        = method == "kmeans++" ? visemes::ClusterMethod::KMeans : visemes::ClusterMethod::Graph;
     std::int64_t made = 0;
     QString error;
     const TaskResult r = mDocument->runJob(

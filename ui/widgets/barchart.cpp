@@ -147,7 +147,8 @@ void BarChart::paintEvent(QPaintEvent *)
     const double max = maxValue();
     double step = niceStep(max, std::max(2, int(r.height() / (2.5 * fm.height()))));
     // Counts get whole-number ticks.
-    const bool whole = std::all_of(mBars.begin(), mBars.end(), [](const Bar &b) { return b.value == std::floor(b.value); });
+    const bool whole
+        = std::all_of(mBars.begin(), mBars.end(), [](const Bar &b) { return b.value == std::floor(b.value); });
     if (whole)
         step = std::max(1.0, std::round(step));
     for (double v = 0; v <= max + 1e-9; v += step) {

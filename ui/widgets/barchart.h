@@ -22,7 +22,7 @@ public:
     {
         QString label;
         double value = 0;
-        QString valueText;    // drawn at the bar (horizontal charts); empty: the value
+        QString valueText; // drawn at the bar (horizontal charts); empty: the value
         bool highlighted = false;
     };
 

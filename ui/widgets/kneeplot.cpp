@@ -188,8 +188,8 @@ void KneePlot::paintEvent(QPaintEvent *)
     // Legend, above the plot.
     double lx = r.left();
     const double ly = fm.height() * 0.3;
-    for (const auto &[colour, name] : {std::pair{kDmColour, tr("Dm (own median)")},
-                                       std::pair{kDnColour, tr("Dn (nearest other)")}}) {
+    for (const auto &[colour, name] :
+         {std::pair{kDmColour, tr("Dm (own median)")}, std::pair{kDnColour, tr("Dn (nearest other)")}}) {
         p.setPen(QPen(colour, 3));
         p.drawLine(QPointF(lx, ly + fm.height() / 2.0), QPointF(lx + 18, ly + fm.height() / 2.0));
         p.setPen(text);

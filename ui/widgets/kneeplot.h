@@ -19,7 +19,7 @@ public:
     struct Point
     {
         int k = 0;
-        double dm = 0, dn = 0;             // unscaled, for the tool tip
+        double dm = 0, dn = 0; // unscaled, for the tool tip
         double dmScaled = 0, dnScaled = 0; // 0..1
     };
 

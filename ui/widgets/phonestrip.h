@@ -19,7 +19,7 @@ public:
     {
         QString label;
         double start = 0, end = 0; // seconds
-        bool inGesture = false;    // one of the phones the gesture spans
+        bool inGesture = false; // one of the phones the gesture spans
     };
 
     explicit PhoneStrip(QWidget *parent = nullptr);

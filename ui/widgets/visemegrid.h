@@ -26,7 +26,7 @@ public:
     struct Cell
     {
         int viseme = -1; // the model's index
-        QString title;   // "V12" or the name
+        QString title; // "V12" or the name
         QString caption; // "34 gestures"
         std::vector<QImage> frames; // the median gesture, frame by frame; empty: none
     };

@@ -147,8 +147,8 @@ ArchiveReader::ArchiveReader(std::string_view bytes, std::string_view kind, std:
     : ArchiveReader(bytes, kind, version, version, std::move(what))
 { }
 
-ArchiveReader::ArchiveReader(std::string_view bytes, std::string_view kind, std::uint32_t oldest,
-                             std::uint32_t newest, std::string what)
+ArchiveReader::ArchiveReader(std::string_view bytes, std::string_view kind, std::uint32_t oldest, std::uint32_t newest,
+                             std::string what)
     : mWhat(std::move(what))
 {
     std::size_t pos = 0;
@@ -185,11 +185,11 @@ ArchiveReader::ArchiveReader(std::string_view bytes, std::string_view kind, std:
     if (storedKind != kind)
         throw Error(mWhat + " holds a \"" + storedKind + "\" model, not \"" + std::string(kind) + "\"");
     if (storedVersion < oldest || storedVersion > newest)
-        throw Error(mWhat + " was built by another version of DV Studio (layout " + std::to_string(storedVersion)
-                    + ", this one reads "
-                    + (oldest == newest ? std::to_string(newest)
-                                        : std::to_string(oldest) + " to " + std::to_string(newest))
-                    + "); build it again");
+        throw Error(
+            mWhat + " was built by another version of DV Studio (layout " + std::to_string(storedVersion)
+            + ", this one reads "
+            + (oldest == newest ? std::to_string(newest) : std::to_string(oldest) + " to " + std::to_string(newest))
+            + "); build it again");
     mVersion = storedVersion;
     mPayload = bytes.substr(pos, payload);
 }

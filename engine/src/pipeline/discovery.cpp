@@ -382,7 +382,7 @@ SweepProjectSummary sweepProject(Project &project, const SweepProjectOptions &op
         stored.gestureRun = d.run;
         stored.trackModel = GestureStore(project).run(d.run)->trackModel;
         stored.method = o.method == visemes::ClusterMethod::KMeans ? "kmeans++"
-                        : o.graph.recursive                        ? "metis-recursive"
+            : o.graph.recursive                                    ? "metis-recursive"
                                                                    : "metis-kway";
         stored.first = o.first;
         stored.last = o.last;

@@ -16,15 +16,15 @@ namespace {
 void checkViseme(const VisemeModel &model, int v, const char *what)
 {
     if (v < 0 || v >= model.visemeCount())
-        throw Error(std::string(what) + ": there is no viseme " + std::to_string(v) + " (the model has " +
-                    std::to_string(model.visemeCount()) + ")");
+        throw Error(std::string(what) + ": there is no viseme " + std::to_string(v) + " (the model has "
+                    + std::to_string(model.visemeCount()) + ")");
 }
 
 void checkRows(const VisemeModel &model, FeatureView features, const char *what)
 {
     if (features.rows != model.gestureCount() || features.data == nullptr || features.cols == 0)
-        throw Error(std::string(what) + ": " + std::to_string(features.rows) + " super-features for a model of " +
-                    std::to_string(model.gestureCount()) + " gestures");
+        throw Error(std::string(what) + ": " + std::to_string(features.rows) + " super-features for a model of "
+                    + std::to_string(model.gestureCount()) + " gestures");
 }
 
 std::vector<std::int32_t> membersWith(const std::vector<std::int32_t> &labels, std::int32_t v)
@@ -79,8 +79,8 @@ VisemeModel splitViseme(const VisemeModel &model, FeatureView features, int v, c
     checkRows(model, features, "split");
     const std::vector<std::int32_t> &members = model.viseme(v).members;
     if (members.size() < 2)
-        throw Error("split: viseme " + std::to_string(v) + " has " + std::to_string(members.size()) +
-                    " gesture(s); a split needs at least two");
+        throw Error("split: viseme " + std::to_string(v) + " has " + std::to_string(members.size())
+                    + " gesture(s); a split needs at least two");
     std::vector<double> rows(members.size() * features.cols);
     for (std::size_t i = 0; i < members.size(); ++i)
         std::copy_n(features.row(static_cast<std::size_t>(members[i])), features.cols, rows.data() + i * features.cols);
@@ -96,8 +96,8 @@ VisemeModel splitViseme(const VisemeModel &model, FeatureView features, int v, c
     for (std::int32_t l : c.labels)
         second += l == 1 ? 1 : 0;
     if (second == 0 || second == members.size())
-        throw Error("split: the gestures of viseme " + std::to_string(v) +
-                    " have the same super-feature; there are no two parts to split them into");
+        throw Error("split: the gestures of viseme " + std::to_string(v)
+                    + " have the same super-feature; there are no two parts to split them into");
 
     // The part holding the old median keeps the index.
     const std::int32_t oldMedoid = model.viseme(v).medoid;
@@ -120,8 +120,8 @@ VisemeModel moveGesture(const VisemeModel &model, FeatureView features, std::siz
                         const MedoidOptions &medoids)
 {
     if (gesture >= model.gestureCount())
-        throw Error("move: there is no gesture " + std::to_string(gesture) + " (the model has " +
-                    std::to_string(model.gestureCount()) + ")");
+        throw Error("move: there is no gesture " + std::to_string(gesture) + " (the model has "
+                    + std::to_string(model.gestureCount()) + ")");
     checkViseme(model, to, "move");
     checkRows(model, features, "move");
     VisemeAssignment s = model.assignment();

@@ -19,8 +19,8 @@ VisemeModel::VisemeModel(std::vector<GestureInfo> gestures, std::vector<std::int
     if (mNames.empty())
         mNames.resize(medoids.size());
     if (mNames.size() != medoids.size())
-        throw Error("viseme model: " + std::to_string(mNames.size()) + " names for " + std::to_string(medoids.size()) +
-                    " visemes");
+        throw Error("viseme model: " + std::to_string(mNames.size()) + " names for " + std::to_string(medoids.size())
+                    + " visemes");
     if (mLabels.size() != mGestures.size())
         throw Error("viseme model: " + std::to_string(mLabels.size()) + " labels for " +
                     std::to_string(mGestures.size()) + " gestures");

@@ -198,9 +198,10 @@ std::int64_t VisemeStore::addSweep(const StoredSweep &sweep)
             throw Error(mProject->path().string(), 0, "a sweep's points must be in ascending k");
     store::Database &db = mProject->database();
     Transaction t(db);
-    Statement st(db, "INSERT INTO viseme_sweeps(gesture_run, track_model_id, method, first_k, last_k, step_k, knee_k, "
-                     "dm_knee, dn_knee, gestures, dim, settings) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, "
-                     "?12)");
+    Statement st(db,
+                 "INSERT INTO viseme_sweeps(gesture_run, track_model_id, method, first_k, last_k, step_k, knee_k, "
+                 "dm_knee, dn_knee, gestures, dim, settings) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, "
+                 "?12)");
     st.bind(1, sweep.gestureRun).bind(2, sweep.trackModel).bind(3, sweep.method).bind(4, sweep.first);
     st.bind(5, sweep.last).bind(6, sweep.step).bind(7, sweep.kneeK);
     if (sweep.dmKnee)
@@ -214,8 +215,9 @@ std::int64_t VisemeStore::addSweep(const StoredSweep &sweep)
     st.bind(10, sweep.gestures).bind(11, sweep.dim).bind(12, sweep.settings);
     st.run();
     const std::int64_t id = db.lastInsertRowId();
-    Statement pt(db, "INSERT INTO viseme_sweep_points(sweep_id, k, dm, dn, dm_scaled, dn_scaled, dn_full_searches, "
-                     "edge_cut, seconds) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9)");
+    Statement pt(db,
+                 "INSERT INTO viseme_sweep_points(sweep_id, k, dm, dn, dm_scaled, dn_scaled, dn_full_searches, "
+                 "edge_cut, seconds) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9)");
     for (const visemes::SweepPoint &p : sweep.points) {
         pt.reset();
         pt.bind(1, id).bind(2, p.k).bind(3, p.dm).bind(4, p.dn).bind(5, p.dmScaled).bind(6, p.dnScaled);
@@ -257,8 +259,9 @@ StoredSweep sweepFrom(const Statement &st)
 // NaN or as a curve that goes back in k.
 void loadPoints(const Project &project, store::Database &db, StoredSweep &s)
 {
-    Statement st(db, "SELECT k, dm, dn, dm_scaled, dn_scaled, dn_full_searches, edge_cut, seconds "
-                     "FROM viseme_sweep_points WHERE sweep_id = ?1 ORDER BY k");
+    Statement st(db,
+                 "SELECT k, dm, dn, dm_scaled, dn_scaled, dn_full_searches, edge_cut, seconds "
+                 "FROM viseme_sweep_points WHERE sweep_id = ?1 ORDER BY k");
     st.bind(1, s.id);
     while (st.step()) {
         visemes::SweepPoint p;
@@ -270,8 +273,8 @@ void loadPoints(const Project &project, store::Database &db, StoredSweep &s)
         p.dnFullSearches = std::size_t(std::max<std::int64_t>(0, st.integer(5)));
         p.edgeCut = st.integer(6);
         p.seconds = st.real(7);
-        const bool finite = std::isfinite(p.dm) && std::isfinite(p.dn) && std::isfinite(p.dmScaled) &&
-                            std::isfinite(p.dnScaled);
+        const bool finite
+            = std::isfinite(p.dm) && std::isfinite(p.dn) && std::isfinite(p.dmScaled) && std::isfinite(p.dnScaled);
         if (k < 1 || k > 0x7fffffff || !finite || st.isNull(1) || st.isNull(2) || st.isNull(3) || st.isNull(4))
             throw Error(project.path().string(), 0,
                         "sweep " + std::to_string(s.id) + " cannot be used: a stored point is impossible");

@@ -23,7 +23,9 @@ std::vector<GestureInfo> gesturesFor(std::size_t rows)
     std::vector<GestureInfo> g;
     for (std::size_t i = 0; i < rows; ++i) {
         const auto f = static_cast<std::int64_t>(4 * (i % 5));
-        g.push_back({"u" + std::to_string(i / 5), f, f + 3 + static_cast<std::int64_t>(i % 3),
+        g.push_back({"u" + std::to_string(i / 5),
+                     f,
+                     f + 3 + static_cast<std::int64_t>(i % 3),
                      {kPhones[i % 7], kPhones[(i * 3 + 1) % 7]}});
     }
     return g;
@@ -192,7 +194,9 @@ TEST(Curation, SplitNeedsTwoDifferentGestures)
     for (std::int32_t i : m.viseme(0).members)
         for (std::size_t d = 0; d < b.cols; ++d)
             same[static_cast<std::size_t>(i) * b.cols + d] = 1.5;
-    EXPECT_NE(errorOf([&] { splitViseme(m, {same.data(), b.rows, b.cols}, 0); }).find("same super-feature"),
+    EXPECT_NE(errorOf([&] {
+                  splitViseme(m, {same.data(), b.rows, b.cols}, 0);
+              }).find("same super-feature"),
               std::string::npos);
 }
 

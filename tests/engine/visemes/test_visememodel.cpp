@@ -161,7 +161,6 @@ TEST(VisemeModelArchive, WellFormedButInconsistentBlobIsRefused)
     EXPECT_NE(e.find("gesture 0 has viseme 7"), std::string::npos) << e;
 }
 
-
 // A version 1 archive, as DV Studio wrote it before viseme names: the same fields without
 // the names. Written here field by field, as the old writer did.
 std::string versionOneArchive()
@@ -223,7 +222,8 @@ TEST(VisemeModelArchive, ForeignAndNewerArchivesAreRefused)
     dv::ArchiveWriter newer("visemes", 3);
     newer.integer("gestures", 0);
     e = errorOf(newer.finish());
-    EXPECT_NE(e.find("built by another version of DV Studio (layout 3, this one reads 1 to 2)"), std::string::npos) << e;
+    EXPECT_NE(e.find("built by another version of DV Studio (layout 3, this one reads 1 to 2)"), std::string::npos)
+        << e;
     EXPECT_NE(errorOf("not an archive at all").find("is not a DV Studio model archive"), std::string::npos);
 }
 

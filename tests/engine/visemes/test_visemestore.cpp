@@ -99,7 +99,8 @@ TEST(VisemeStore, ReplaceModelInPlaceAndClearTheChoice)
     VisemeStore store(*p);
     const VisemeModel a = smallModel(0), b = smallModel(1);
     const auto v1 = store.addVersion({0, 3, aam, 2, "metis-kway", "k 2 by metis", a.briefReport(), false, ""}, a);
-    const auto v2 = store.addVersion({0, 3, aam, 2, "kmeans++", "k 2 by k-means", a.briefReport(), false, ""}, a, false);
+    const auto v2
+        = store.addVersion({0, 3, aam, 2, "kmeans++", "k 2 by k-means", a.briefReport(), false, ""}, a, false);
     VisemeAssignment named = b.assignment();
     named.names = {"closed", ""};
     const VisemeModel c = b.withAssignment(named);
@@ -227,12 +228,14 @@ TEST(VisemeStore, AProjectOfTheFirstFormatIsUpgradedAndKeepsItsVersions)
         // The module as the first release wrote it: migration 1 only.
         auto p = Project::create(file);
         const auto aam = dv::ModelStore(*p).addModel({0, "aam", "aam", "x", "", "", ""}, "bytes");
-        const dv::store::ModuleSchema first{"visemes", {VisemeStore::schema().migrations[0]}, {&dv::ModelStore::schema()}};
+        const dv::store::ModuleSchema first{
+            "visemes", {VisemeStore::schema().migrations[0]}, {&dv::ModelStore::schema()}};
         p->ensureSchema(first);
         const std::string data = a.serialise();
-        dv::store::Statement st(p->database(), "INSERT INTO viseme_models(gesture_run, track_model_id, visemes, method, "
-                                               "settings, summary, data, is_current) VALUES (1, ?1, 2, 'metis-kway', "
-                                               "'', '', ?2, 1)");
+        dv::store::Statement st(p->database(),
+                                "INSERT INTO viseme_models(gesture_run, track_model_id, visemes, method, "
+                                "settings, summary, data, is_current) VALUES (1, ?1, 2, 'metis-kway', "
+                                "'', '', ?2, 1)");
         st.bind(1, aam).bindBlob(2, data.data(), data.size());
         st.run();
     }

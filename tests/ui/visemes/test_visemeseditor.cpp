@@ -77,7 +77,7 @@ private:
     std::vector<int> visemesBySize();
 
     QTemporaryDir mDir;
-    QString mTracked;    // tracked, no discovery
+    QString mTracked; // tracked, no discovery
     QString mDiscovered; // and discovered
     QString mPath;
     int mCopies = 0;

@@ -36,9 +36,9 @@ struct Viseme
 // the studio's undo keeps these rather than whole models.
 struct VisemeAssignment
 {
-    std::vector<std::int32_t> labels;  // per gesture, in [0, medoids.size())
+    std::vector<std::int32_t> labels; // per gesture, in [0, medoids.size())
     std::vector<std::int32_t> medoids; // per viseme: a member, or -1 when it has none
-    std::vector<std::string> names;    // per viseme ("" when unnamed), or empty: none named
+    std::vector<std::string> names; // per viseme ("" when unnamed), or empty: none named
 
     bool operator==(const VisemeAssignment &) const = default;
 };
@@ -51,8 +51,8 @@ public:
     // gesture (clusterMedoids), a member of v or -1 for an empty one; `names` is empty or
     // one name per viseme ("" for none). Copies what it needs. Throws dv::Error when the
     // sizes disagree or a label or medoid is out of range.
-    VisemeModel(std::vector<GestureInfo> gestures, std::vector<std::int32_t> labels,
-                std::vector<std::int32_t> medoids, std::vector<std::string> names = {});
+    VisemeModel(std::vector<GestureInfo> gestures, std::vector<std::int32_t> labels, std::vector<std::int32_t> medoids,
+                std::vector<std::string> names = {});
 
     // The assignment of this model, and a model of the same gestures with another one
     // (checked as the constructor checks; the statistics are computed afresh).

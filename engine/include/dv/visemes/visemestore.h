@@ -50,16 +50,16 @@ struct StoredSweep
     std::int64_t id = 0;
     std::int64_t gestureRun = 0; // the discovery run whose super-features were clustered
     std::int64_t trackModel = 0; // the appearance model whose tracks they came from
-    std::string method;          // "metis-kway", "metis-recursive" or "kmeans++"
+    std::string method; // "metis-kway", "metis-recursive" or "kmeans++"
     int first = 0, last = 0, step = 0; // the range asked for
-    int kneeK = 0;                     // the knee the sweep chose (SweepResult::kneeK)
+    int kneeK = 0; // the knee the sweep chose (SweepResult::kneeK)
     std::optional<int> dmKnee, dnKnee;
     std::int64_t gestures = 0; // rows clustered
-    std::int64_t dim = 0;      // super-feature dimension
+    std::int64_t dim = 0; // super-feature dimension
     // Ascending k: k, Dm and Dn raw and scaled, edge cut, full searches, seconds.
     std::vector<visemes::SweepPoint> points;
     std::string settings; // for people
-    std::string created;  // ISO 8601, UTC
+    std::string created; // ISO 8601, UTC
 };
 
 class VisemeStore
