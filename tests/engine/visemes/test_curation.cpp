@@ -274,3 +274,18 @@ TEST(Curation, MedoidOfEqualsTheWholeClusteringsMedoid)
     }
     EXPECT_EQ(medoidOf(b.view(), {}), -1);
 }
+
+TEST(Curation, MovingAGestureInCanChangeTheTargetsMedian)
+{
+    // One dimension. Viseme 0: 0, 1, 2, 21; viseme 1: 10, 20 (median 10: the lower row of a
+    // tie). Moving 21 into viseme 1 makes 20 its median (sums 21, 11, 12).
+    const std::vector<double> x{0, 1, 2, 10, 20, 21};
+    const FeatureView f{x.data(), 6, 1};
+    const VisemeModel m(gesturesFor(6), {0, 0, 0, 1, 1, 0}, {1, 3});
+    const VisemeModel moved = moveGesture(m, f, 5, 1);
+    EXPECT_EQ(moved.viseme(1).members, (std::vector<std::int32_t>{3, 4, 5}));
+    EXPECT_EQ(moved.viseme(1).medoid, 4);
+    EXPECT_EQ(moved.viseme(0).medoid, 1);
+    // And merging: viseme 0 and 1 together have the median 2 (0,1,2,10,20,21).
+    EXPECT_EQ(mergeVisemes(m, f, 0, 1).viseme(0).medoid, 2);
+}
