@@ -91,6 +91,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
         const dv::VisemeStore visemeStore(*project);
         for (const dv::StoredVisemeVersion &v : visemeStore.versions())
             dvfuzz::refusalIsFine([&] { (void)visemeStore.load(v.id).briefReport(); });
+        dvfuzz::refusalIsFine([&] { (void)visemeStore.sweeps(); });
+        dvfuzz::refusalIsFine([&] { (void)visemeStore.latestSweep(); });
     });
     removeScratch(file);
     return 0;

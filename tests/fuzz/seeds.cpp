@@ -156,8 +156,24 @@ void projectSeed(const dv::aam::AamModel &model, const std::vector<dv::aam::Trai
         gestures.setGestures(run, id, {{0, 2, false}, {2, 5, true}});
         const std::int64_t ubm = dv::ModelStore(*project).addModel({0, "ubm", "hmm", "", "", "", ""}, "DVHMM placeholder");
         gestures.setSuperFeatures(run, ubm, {{id, 0}, {id, 1}}, {0.5, -1.0, 2.0, 0.25}, 2);
-        const dv::visemes::VisemeModel vm({{"mary", 0, 2, {"m", "eh"}}, {"mary", 2, 5, {"r", "iy"}}}, {0, 1}, {0, 1});
+        const dv::visemes::VisemeModel vm({{"mary", 0, 2, {"m", "eh"}}, {"mary", 2, 5, {"r", "iy"}}}, {0, 1}, {0, 1},
+                                          {"lips", ""});
         dv::VisemeStore(*project).addVersion({0, run, mid, 2, "metis-kway", "seed", vm.briefReport(), true, ""}, vm);
+        // A sweep of k over the run, as the knee plot reads it.
+        dv::StoredSweep sweep;
+        sweep.gestureRun = run;
+        sweep.trackModel = mid;
+        sweep.method = "metis-kway";
+        sweep.first = 2;
+        sweep.last = 3;
+        sweep.step = 1;
+        sweep.kneeK = 2;
+        sweep.dmKnee = 2;
+        sweep.gestures = 2;
+        sweep.dim = 2;
+        sweep.points = {{.k = 2, .dm = 1.5, .dn = 0.5, .dmScaled = 1.0, .dnScaled = 0.0},
+                        {.k = 3, .dm = 0.5, .dn = 1.5, .dmScaled = 0.0, .dnScaled = 1.0}};
+        dv::VisemeStore(*project).addSweep(sweep);
         project->setSetting("fuzz", "seed");
     }
     put("project", "small.dvproj", readAll(tmp));
@@ -177,6 +193,8 @@ void projectSeed(const dv::aam::AamModel &model, const std::vector<dv::aam::Trai
         {"orphans", "UPDATE tiers SET utterance_id = 99; UPDATE landmarks SET frame = -frame - 1"},
         {"gestures-odd", "UPDATE gestures SET end_frame = start_frame - 1, has_flagged = 7, super_feature = x'010203'"},
         {"visemes-truncated", "UPDATE viseme_models SET data = substr(data, 1, 30); UPDATE gestures SET idx = idx + 5"},
+        {"sweeps-odd", "UPDATE viseme_sweep_points SET k = -k, dm = 'x', dn_full_searches = -7; "
+                       "UPDATE viseme_sweeps SET dm_knee = 'abc', first_k = 9e99"},
     };
     for (const auto &[name, sql] : damaged) {
         fs::copy_file(tmp, tmp.string() + ".d", fs::copy_options::overwrite_existing);
