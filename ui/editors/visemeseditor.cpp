@@ -2,6 +2,7 @@
 
 #include "commands/visemecommands.h"
 #include "document/labelsfacet.h"
+#include "document/modelsfacet.h"
 #include "document/projectdocument.h"
 #include "document/visemesfacet.h"
 #include "dv/core/error.h"
@@ -347,10 +348,14 @@ void VisemesEditor::setDocument(ProjectDocument *document)
     if (document) {
         mConnections << connect(&document->visemes(), &VisemesFacet::modelChanged, this, &VisemesEditor::refresh);
         mConnections << connect(document, &ProjectDocument::busyChanged, this, &VisemesEditor::updateActions);
-        mConnections << connect(&document->labels(), &LabelsFacet::utterancesChanged, this, [this] {
+        // An import or tracking again may change what the browser draws from.
+        const auto reread = [this] {
+            mThumbnails.clear();
             mDocument->visemes().reload();
             refresh();
-        });
+        };
+        mConnections << connect(&document->labels(), &LabelsFacet::utterancesChanged, this, reread);
+        mConnections << connect(&document->models(), &ModelsFacet::tracksChanged, this, reread);
     }
     showMessage({}, false);
     refresh();
@@ -439,6 +444,14 @@ void VisemesEditor::refresh()
                       "track in the Landmarks editor.</p>");
         mEmptyText->setText(text);
         mPlayback->pause();
+        // Nothing may keep pointing into a model that is gone.
+        mShown = -1;
+        mCharts->setModel(nullptr, -1);
+        {
+            const QSignalBlocker block(mGrid);
+            mGrid->setCells({});
+        }
+        refreshMembers();
         updateActions();
         return;
     }
@@ -464,6 +477,8 @@ void VisemesEditor::refresh()
         info += QLatin1Char(' ') + tr("The sweep's knee: k = %1 (Kneedle on Dm).").arg(sweep->kneeK);
     mKneeInfo->setText(info);
 
+    // The charts first: the grid's selection, kept across the new cells, shows a viseme in them.
+    mCharts->setModel(m, mShown);
     refreshGrid();
     // Something to look at from the start: the first viseme.
     if (mShown < 0 && !mGrid->cells().empty()) {
@@ -472,7 +487,7 @@ void VisemesEditor::refresh()
         mGrid->setSelection({mShown});
     }
     refreshMembers();
-    mCharts->setModel(m, mShown);
+    mCharts->setShownViseme(mShown);
     updateActions();
 }
 

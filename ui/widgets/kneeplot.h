@@ -27,7 +27,8 @@ public:
 
     // Points in ascending k; `knee`: the sweep's knee (0: none).
     void setSweep(std::vector<Point> points, int knee);
-    // The k of the model in use (0: none, or not one of the sweep's).
+    // The k of the model in use, marked wherever it falls in the sweep's range (0 or a k
+    // outside the range: no mark).
     void setChosenK(int k);
     // Shown instead of a plot when there are no points.
     void setPlaceholder(const QString &text);

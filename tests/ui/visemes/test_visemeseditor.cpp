@@ -442,8 +442,14 @@ void test_VisemesEditor::theChartsFollowTheModel()
 
 void test_VisemesEditor::aProjectWithoutVisemesOffersTheDiscovery()
 {
+    // Opened after a project with visemes, nothing of those is left in the views.
+    openCopy(mDiscovered);
+    QVERIFY(!mEditor->grid()->cells().empty());
     openCopy(mTracked);
     QCOMPARE(mEditor->pages()->currentIndex(), 0);
+    QVERIFY(mEditor->grid()->cells().empty());
+    QVERIFY(mEditor->charts()->spreadChart()->bars().empty());
+    QCOMPARE(mEditor->members()->rowCount(), 0);
     QVERIFY2(mEditor->emptyPageText().contains(QStringLiteral("no dynamic visemes yet")),
              qPrintable(mEditor->emptyPageText()));
     QVERIFY(mEditor->emptyPageText().contains(QStringLiteral("dvtool discover")));
