@@ -1690,13 +1690,6 @@ Klicken, um in %1 Viseme zu gruppieren</translation>
             <numerusform>%n Viseme aus %1 Gesten.</numerusform>
         </translation>
     </message>
-    <message numerus="yes">
-        <source>(%n emptied by merging or moving, not shown.)</source>
-        <translation>
-            <numerusform>(%n durch Zusammenführen oder Verschieben geleert, nicht gezeigt.)</numerusform>
-            <numerusform>(%n durch Zusammenführen oder Verschieben geleert, nicht gezeigt.)</numerusform>
-        </translation>
-    </message>
     <message>
         <source>Click one to see its members; Ctrl+click a second to merge them.</source>
         <translation>Eines anklicken, um seine Mitglieder zu sehen; Strg+Klick auf ein zweites, um sie zusammenzuführen.</translation>
@@ -1784,6 +1777,13 @@ Klicken, um in %1 Viseme zu gruppieren</translation>
     <message>
         <source>Play a moment of the utterance before and after the gesture too</source>
         <translation>Auch einen Augenblick der Äußerung vor und nach der Geste abspielen</translation>
+    </message>
+    <message numerus="yes">
+        <source>(%n empty, not shown.)</source>
+        <translation>
+            <numerusform>(%n leer, nicht gezeigt.)</numerusform>
+            <numerusform>(%n leer, nicht gezeigt.)</numerusform>
+        </translation>
     </message>
 </context>
 <context>

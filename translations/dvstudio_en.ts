@@ -1687,13 +1687,6 @@ Click to cluster into %1 visemes</source>
             <numerusform>%n visemes of %1 gestures.</numerusform>
         </translation>
     </message>
-    <message numerus="yes">
-        <source>(%n emptied by merging or moving, not shown.)</source>
-        <translation>
-            <numerusform>(%n emptied by merging or moving, not shown.)</numerusform>
-            <numerusform>(%n emptied by merging or moving, not shown.)</numerusform>
-        </translation>
-    </message>
     <message>
         <source>Click one to see its members; Ctrl+click a second to merge them.</source>
         <translation type="unfinished"></translation>
@@ -1781,6 +1774,13 @@ Click to cluster into %1 visemes</source>
     <message>
         <source>Play a moment of the utterance before and after the gesture too</source>
         <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>(%n empty, not shown.)</source>
+        <translation>
+            <numerusform>(%n empty, not shown.)</numerusform>
+            <numerusform>(%n empty, not shown.)</numerusform>
+        </translation>
     </message>
 </context>
 <context>

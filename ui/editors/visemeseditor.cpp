@@ -542,7 +542,7 @@ void VisemesEditor::refreshGrid()
     const int empty = m->visemeCount() - m->nonEmptyVisemeCount();
     QString info = tr("%n visemes of %1 gestures.", nullptr, m->nonEmptyVisemeCount()).arg(m->gestureCount());
     if (empty > 0)
-        info += QLatin1Char(' ') + tr("(%n emptied by merging or moving, not shown.)", nullptr, empty);
+        info += QLatin1Char(' ') + tr("(%n empty, not shown.)", nullptr, empty);
     info += QLatin1Char(' ') + tr("Click one to see its members; Ctrl+click a second to merge them.");
     mGridInfo->setText(info);
 }
