@@ -4,6 +4,7 @@
 #include "document/labelsfacet.h"
 #include "document/landmarksfacet.h"
 #include "document/modelsfacet.h"
+#include "document/visemesfacet.h"
 #include "dv/core/error.h"
 #include "dv/plugin/qtconvert.h"
 #include "dv/store/importer.h"
@@ -21,6 +22,7 @@ ProjectDocument::ProjectDocument(std::unique_ptr<Project> project)
     , mLandmarks(std::make_unique<LandmarksFacet>(*this))
     , mModels(std::make_unique<ModelsFacet>(*this))
     , mGestures(std::make_unique<GesturesFacet>(*this))
+    , mVisemes(std::make_unique<VisemesFacet>(*this))
 {
     reload();
 }
@@ -79,6 +81,7 @@ void ProjectDocument::reload()
     mModels->reload();
     mGestures->reload(); // before labels, whose signals make the views read gestures
     mLabels->reload();
+    mVisemes->reload();
 }
 
 bool ProjectDocument::refuseWhileBusy()

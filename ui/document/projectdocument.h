@@ -6,8 +6,9 @@
 //   landmarks()  the annotated landmark shapes
 //   models()     the newest appearance model and its tracks
 //   gestures()   a discovery run's gestures per utterance, with the phones each overlaps
+//   visemes()    the viseme model versions, the current one, its sweep of k
 //
-// Visemes, rigs and curves add facets of their own, the same way. Edits go
+// Rigs and curves add facets of their own, the same way. Edits go
 // through undo commands, which call a facet's set...() methods; each of those writes to the
 // project file first (one transaction) and only then changes the facet and emits its
 // signal, so what the views show is always what is stored. While a job runs, every edit is
@@ -34,6 +35,7 @@ class LabelsFacet;
 class LandmarksFacet;
 class ModelsFacet;
 class Project;
+class VisemesFacet;
 struct ImportSource;
 struct ImportOptions;
 struct ImportSummary;
@@ -57,6 +59,7 @@ public:
     LandmarksFacet &landmarks() const { return *mLandmarks; }
     ModelsFacet &models() const { return *mModels; }
     GesturesFacet &gestures() const { return *mGestures; }
+    VisemesFacet &visemes() const { return *mVisemes; }
 
     // Annotated, tracked and flagged frames of an utterance (zero when none): the corpus
     // table's summary across the facets, kept current by them.
@@ -106,6 +109,7 @@ private:
     std::unique_ptr<LandmarksFacet> mLandmarks;
     std::unique_ptr<ModelsFacet> mModels;
     std::unique_ptr<GesturesFacet> mGestures;
+    std::unique_ptr<VisemesFacet> mVisemes;
 };
 
 } // namespace dv
