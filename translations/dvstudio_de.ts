@@ -2606,10 +2606,6 @@ Klicken, um in %1 Viseme zu gruppieren</translation>
         <translation>Mit --sweep: k, Dm und Dn je k ausgeben, durch Tabulatoren getrennt</translation>
     </message>
     <message>
-        <source>The sweep&apos;s range (default 40:600:5, ended below the gesture count)</source>
-        <translation>Der Bereich des Durchlaufs (Vorgabe 40:600:5, endet unter der Zahl der Gesten)</translation>
-    </message>
-    <message>
         <source>Segment, compute super-features, sweep k and cluster at the knee, in one go</source>
         <translation>Segmentieren, Super-Merkmale berechnen, k durchlaufen und am Knie gruppieren, in einem Zug</translation>
     </message>
@@ -2664,6 +2660,30 @@ Klicken, um in %1 Viseme zu gruppieren</translation>
     <message>
         <source>Lists every stored viseme model version (the current one marked with *) and every stored sweep of k. With --json, also the current model: per viseme its name, members, duration, median gesture and phone strings. With --current N, makes version N the current one.</source>
         <translation>Listet jede gespeicherte Version des Visemmodells (die aktuelle mit * markiert) und jeden gespeicherten Durchlauf von k. Mit --json auch das aktuelle Modell: je Visem sein Name, seine Mitglieder, Dauer, Mediangeste und Lautfolgen. Mit --current N wird Version N die aktuelle.</translation>
+    </message>
+    <message>
+        <source>number of visemes k</source>
+        <translation>Zahl der Viseme k</translation>
+    </message>
+    <message>
+        <source>Dm (own median)</source>
+        <translation>Dm (eigener Median)</translation>
+    </message>
+    <message>
+        <source>Dn (nearest other)</source>
+        <translation>Dn (nächstes anderes)</translation>
+    </message>
+    <message>
+        <source>knee k = %1</source>
+        <translation>Knie k = %1</translation>
+    </message>
+    <message>
+        <source>Graph method: the largest viseme may hold X times the mean size (default %1)</source>
+        <translation>Graphverfahren: das größte Visem darf das X-fache der mittleren Größe fassen (Vorgabe %1)</translation>
+    </message>
+    <message>
+        <source>The sweep&apos;s range (default 40:600:5, ended at a quarter of the gesture count)</source>
+        <translation>Der Bereich des Durchlaufs (Vorgabe 40:600:5, endet bei einem Viertel der Zahl der Gesten)</translation>
     </message>
 </context>
 <context>

@@ -2639,10 +2639,6 @@ Click to cluster into %1 visemes</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>The sweep&apos;s range (default 40:600:5, ended below the gesture count)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Segment, compute super-features, sweep k and cluster at the knee, in one go</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2660,6 +2656,30 @@ Click to cluster into %1 visemes</source>
     </message>
     <message>
         <source>Lists every stored viseme model version (the current one marked with *) and every stored sweep of k. With --json, also the current model: per viseme its name, members, duration, median gesture and phone strings. With --current N, makes version N the current one.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>number of visemes k</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Dm (own median)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Dn (nearest other)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>knee k = %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Graph method: the largest viseme may hold X times the mean size (default %1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The sweep&apos;s range (default 40:600:5, ended at a quarter of the gesture count)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
