@@ -62,9 +62,14 @@ private slots:
     void moveAGestureAndRenameAViseme();
     void theChartsFollowTheModel();
     void aProjectWithoutVisemesOffersTheDiscovery();
-    void screenshotsOfALargerProject();
+
+public:
+    // Not a test: with DV_VISEMES_SCREENSHOT_PROJECT set, the program takes screenshots of
+    // the editor on that project for people to look at, and runs no test (see main).
+    int screenshotTour();
 
 private:
+    void screenshotsOfALargerProject();
     // Opens a fresh copy of `master` in the window, on the Visemes editor.
     void openCopy(const QString &master);
     visemes::VisemeModel storedModel();
@@ -477,12 +482,19 @@ void test_VisemesEditor::aProjectWithoutVisemesOffersTheDiscovery()
 
 // Screenshots of the editor on a bigger project than the tests build, for people to look
 // at: DV_VISEMES_SCREENSHOT_PROJECT names a discovered project (a copy: opening it
-// upgrades its format). Skipped without it.
+// upgrades its format), DV_SCREENSHOT_DIR where the PNGs go.
+int test_VisemesEditor::screenshotTour()
+{
+    init();
+    screenshotsOfALargerProject();
+    const bool failed = QTest::currentTestFailed();
+    cleanup();
+    return failed ? 1 : 0;
+}
+
 void test_VisemesEditor::screenshotsOfALargerProject()
 {
     const QString path = qEnvironmentVariable("DV_VISEMES_SCREENSHOT_PROJECT");
-    if (path.isEmpty())
-        QSKIP("DV_VISEMES_SCREENSHOT_PROJECT is not set");
     QVERIFY(mWindow->openProject(path));
     mWindow->showEditor(QStringLiteral("visemes"));
     mEditor->grid()->setTick(1);
@@ -502,5 +514,13 @@ void test_VisemesEditor::screenshotsOfALargerProject()
     dvtest::screenshot(mEditor->widget(), QStringLiteral("larger-two-selected"));
 }
 
-QTEST_MAIN(test_VisemesEditor)
+int main(int argc, char *argv[])
+{
+    QApplication app(argc, argv);
+    test_VisemesEditor test;
+    if (!qEnvironmentVariableIsEmpty("DV_VISEMES_SCREENSHOT_PROJECT"))
+        return test.screenshotTour();
+    QTEST_SET_MAIN_SOURCE_PATH
+    return QTest::qExec(&test, argc, argv);
+}
 #include "test_visemeseditor.moc"
