@@ -401,6 +401,7 @@ int runDiscover(Invocation &inv)
         dv::pipeline::ClusterProjectOptions co;
         co.method = so.method;
         co.graph = so.graph;
+        co.neighbours = w.sweep.neighbours; // the sweep's neighbour search serves again
         co.run = s.run;
         co.store = true;
         const auto c = dv::pipeline::clusterProject(*project, w.sweep.kneeK, co, inv.progress());

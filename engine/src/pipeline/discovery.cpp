@@ -326,13 +326,23 @@ ClusterProjectSummary clusterProject(Project &project, int k, const ClusterProje
     visemes::Clustering c;
     visemes::KnnOptions knn = options.knn;
     knn.neighbours = int(std::min<std::size_t>(view.rows - 1, std::size_t(std::max(1, knn.neighbours))));
-    // The neighbour list serves the graph and Dn, as in the sweep.
-    const visemes::KnnGraph neighbours = visemes::buildKnnGraph(view, knn, scaled(progress, 0.0, 0.5));
+    // The neighbour list serves the graph and Dn, as in the sweep; a sweep's serves again.
+    if (options.neighbours && options.neighbours->rows != view.rows)
+        throw Error("cluster: the neighbour lists given are of " + std::to_string(options.neighbours->rows)
+                    + " gestures, the run has " + std::to_string(view.rows));
+    std::shared_ptr<const visemes::KnnGraph> found = options.neighbours;
+    s.searchedNeighbours = !found || found->neighbours < knn.neighbours;
+    if (s.searchedNeighbours)
+        found = std::make_shared<visemes::KnnGraph>(visemes::buildKnnGraph(view, knn, scaled(progress, 0.0, 0.5)));
+    const visemes::KnnGraph &neighbours = *found;
     if (options.method == visemes::ClusterMethod::Graph) {
         visemes::GraphClusterOptions g = options.graph;
         g.clusters = k;
         reportProgress(progress, 0.5, "partitioning the similarity graph");
-        c = visemes::partitionGraph(visemes::similarityGraph(neighbours, options.similarity), g);
+        visemes::SimilarityOptions sim = options.similarity;
+        if (sim.neighbours == 0)
+            sim.neighbours = knn.neighbours; // the head of a longer list, as the sweep does
+        c = visemes::partitionGraph(visemes::similarityGraph(neighbours, sim), g);
     } else {
         visemes::KMeansOptions m = options.kmeans;
         m.clusters = k;
@@ -445,6 +455,7 @@ DiscoverProjectSummary discoverProject(Project &project, const DiscoverProjectOp
     co.kmeans = options.sweep.kmeans;
     co.medoids = options.sweep.medoids;
     co.dnSample = options.sweep.dnSample;
+    co.neighbours = s.sweep.sweep.neighbours; // the sweep's search serves the clustering too
     co.run = s.segment.run;
     co.store = true;
     s.cluster = clusterProject(project, s.sweep.sweep.kneeK, co, scaled(progress, 0.9, 1.0));

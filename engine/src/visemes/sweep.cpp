@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <thread>
 #include <tuple>
 
@@ -82,9 +83,11 @@ SweepResult sweepClusterCounts(FeatureView features, const SweepOptions &options
     // One neighbour search serves the graph (its head) and Dn (all of it).
     KnnOptions knn = options.knn;
     knn.neighbours = static_cast<int>(std::min<std::size_t>(n - 1, std::max(options.knn.neighbours, options.dnNeighbours)));
-    const KnnGraph neighbours = buildKnnGraph(features, knn, [&](double f, std::string_view step) {
+    auto shared = std::make_shared<KnnGraph>(buildKnnGraph(features, knn, [&](double f, std::string_view step) {
         return !progress || progress(0.3 * f, step);
-    });
+    }));
+    result.neighbours = shared;
+    const KnnGraph &neighbours = *shared;
     result.knnSeconds = neighbours.seconds;
     SimilarityOptions sim = options.similarity;
     sim.neighbours = options.knn.neighbours;

@@ -129,6 +129,23 @@ TEST(Discovery, SegmentSuperFeaturesClusterAndSweepOnSyntheticTracks)
     EXPECT_EQ(w.storedSweep, 0);
     EXPECT_TRUE(dv::VisemeStore(*p).sweeps().empty()); // not asked to store
 
+    // The sweep's neighbour lists serve a clustering again: the same visemes, Dm and Dn
+    // as with a search of its own.
+    ASSERT_TRUE(w.sweep.neighbours);
+    pipeline::ClusterProjectOptions reuse;
+    reuse.neighbours = w.sweep.neighbours;
+    const auto again = pipeline::clusterProject(*p, 6, reuse);
+    const auto fresh = pipeline::clusterProject(*p, 6);
+    EXPECT_FALSE(again.searchedNeighbours);
+    EXPECT_TRUE(fresh.searchedNeighbours);
+    EXPECT_EQ(again.model.labels(), fresh.model.labels());
+    EXPECT_DOUBLE_EQ(again.quality.dm, fresh.quality.dm);
+    EXPECT_DOUBLE_EQ(again.quality.dn, fresh.quality.dn);
+    auto other = std::make_shared<dv::visemes::KnnGraph>(*w.sweep.neighbours);
+    other->rows -= 1;
+    reuse.neighbours = other;
+    EXPECT_THROW(pipeline::clusterProject(*p, 6, reuse), dv::Error); // lists of other gestures
+
     // Stored, the sweep comes back as it was measured.
     const auto ws = pipeline::sweepProject(*p, {so, 0, true});
     EXPECT_EQ(ws.storedSweep, 1);
@@ -164,6 +181,16 @@ TEST(Discovery, FitSweepToGestures)
     o.last = 600;
     EXPECT_TRUE(pipeline::fitSweepToGestures(o, 13));
     EXPECT_EQ(o.last, 12);
+    // At least 4 gestures per viseme on average, as discovery's default range asks.
+    dv::visemes::SweepOptions d; // 40:600:5
+    EXPECT_FALSE(pipeline::fitSweepToGestures(d, 3433, 4)); // 600 <= 858
+    EXPECT_TRUE(pipeline::fitSweepToGestures(d, 1000, 4));
+    EXPECT_EQ(d.last, 250);
+    d.last = 600;
+    EXPECT_TRUE(pipeline::fitSweepToGestures(d, 200, 4)); // 50: k = 40, 45, 50
+    EXPECT_EQ(d.last, 50);
+    d.last = 600;
+    EXPECT_THROW(pipeline::fitSweepToGestures(d, 180, 4), dv::Error); // 45: only 40 and 45
 }
 
 TEST(Discovery, DiscoverProjectRunsEveryStepAndStoresTheKnee)

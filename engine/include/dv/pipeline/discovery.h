@@ -21,6 +21,7 @@
 #include "dv/visemes/visemestore.h"
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -118,6 +119,11 @@ struct ClusterProjectOptions
     visemes::KMeansOptions kmeans; // clusters is set from k
     visemes::MedoidOptions medoids;
     std::size_t dnSample = visemes::SweepOptions{}.dnSample; // Dn over at most this many gestures (0: all)
+    // Neighbour lists of this run's super-features already found (a sweep's
+    // SweepResult::neighbours), used instead of a new search when they have at least
+    // knn.neighbours per row: the same graph and the same Dn, without the N^2 D pass.
+    // Ignored when null; dv::Error when they are of another number of gestures.
+    std::shared_ptr<const visemes::KnnGraph> neighbours;
     std::int64_t run = 0; // 0: the newest
     // Store the viseme model as a new version (VisemeStore) and make it the current one.
     bool store = false;
@@ -134,6 +140,7 @@ struct ClusterProjectSummary
     visemes::ClusterQuality quality; // Dm, Dn, unscaled
     double purity = 0; // phone-context purity
     std::int64_t emptyVisemes = 0;
+    bool searchedNeighbours = true; // false when options.neighbours served
     visemes::VisemeModel model;
     std::int64_t visemeVersion = 0; // with options.store: the stored version, now current
 

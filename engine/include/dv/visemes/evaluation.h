@@ -9,6 +9,7 @@
 #include <dv/visemes/knngraph.h>
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -138,6 +139,10 @@ struct SweepResult
     // another cluster for the rows whose neighbour list holds none.
     double dnSearchSeconds = 0;
     std::size_t rows = 0, cols = 0;
+    // The sweep's neighbour lists (max(knn.neighbours, dnNeighbours) per row), shared, so
+    // that clustering the same features at the chosen k need not search them again
+    // (pipeline::ClusterProjectOptions::neighbours).
+    std::shared_ptr<const KnnGraph> neighbours;
 
     std::string briefReport() const;
 };
