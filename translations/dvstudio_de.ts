@@ -1564,10 +1564,6 @@ Klicken, um in %1 Viseme zu gruppieren</translation>
         <translation>Die kleinste Zahl der Viseme im Durchlauf (im Artikel: 40)</translation>
     </message>
     <message>
-        <source>The sweep&apos;s largest number of visemes (the paper: 600); lowered to below the number of gestures</source>
-        <translation>Die größte Zahl der Viseme im Durchlauf (im Artikel: 600); unter die Zahl der Gesten gesenkt</translation>
-    </message>
-    <message>
         <source>The step of k (the paper: 5)</source>
         <translation>Die Schrittweite von k (im Artikel: 5)</translation>
     </message>
@@ -1734,10 +1730,6 @@ Klicken, um in %1 Viseme zu gruppieren</translation>
         <source>Current model: k = %1 by %2.</source>
         <translation>Aktuelles Modell: k = %1 durch %2.</translation>
     </message>
-    <message>
-        <source>The sweep&apos;s knee: k = %1 (Kneedle on Dm).</source>
-        <translation>Das Knie des Durchlaufs: k = %1 (Kneedle auf Dm).</translation>
-    </message>
     <message numerus="yes">
         <source>%n gesture(s)</source>
         <translation>
@@ -1846,6 +1838,14 @@ Klicken, um in %1 Viseme zu gruppieren</translation>
             <numerusform>(%n leer, nicht gezeigt.)</numerusform>
             <numerusform>(%n leer, nicht gezeigt.)</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>The sweep&apos;s largest number of visemes (the paper: 600). The default range ends where visemes would hold 4 gestures on average; a range you type ends below the number of gestures</source>
+        <translation>Die größte Zahl der Viseme im Durchlauf (im Artikel: 600). Der vorgegebene Bereich endet, wo ein Visem im Mittel 4 Gesten hätte; ein eingegebener Bereich endet unter der Zahl der Gesten</translation>
+    </message>
+    <message>
+        <source>The sweep&apos;s knee: k = %1 (Kneedle on Dm, or on Dn when Dm has none).</source>
+        <translation>Das Knie des Durchlaufs: k = %1 (Kneedle auf Dm, oder auf Dn, wenn Dm keines hat).</translation>
     </message>
 </context>
 <context>

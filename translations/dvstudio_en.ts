@@ -1561,10 +1561,6 @@ Click to cluster into %1 visemes</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>The sweep&apos;s largest number of visemes (the paper: 600); lowered to below the number of gestures</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>The step of k (the paper: 5)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1731,10 +1727,6 @@ Click to cluster into %1 visemes</source>
         <source>Current model: k = %1 by %2.</source>
         <translation type="unfinished"></translation>
     </message>
-    <message>
-        <source>The sweep&apos;s knee: k = %1 (Kneedle on Dm).</source>
-        <translation type="unfinished"></translation>
-    </message>
     <message numerus="yes">
         <source>%n gesture(s)</source>
         <translation>
@@ -1843,6 +1835,14 @@ Click to cluster into %1 visemes</source>
             <numerusform>(%n empty, not shown.)</numerusform>
             <numerusform>(%n empty, not shown.)</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>The sweep&apos;s largest number of visemes (the paper: 600). The default range ends where visemes would hold 4 gestures on average; a range you type ends below the number of gestures</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The sweep&apos;s knee: k = %1 (Kneedle on Dm, or on Dn when Dm has none).</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>

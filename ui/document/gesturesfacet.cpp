@@ -88,10 +88,12 @@ std::vector<ShownGesture> GesturesFacet::load(std::int64_t utterance)
             const auto info
                 = std::find_if(mRuns.begin(), mRuns.end(), [&](const StoredGestureRun &r) { return r.id == mRun; });
             if (info != mRuns.end()) {
+                // Only the frames the gestures cover: a damaged track row with a frame
+                // number outside them is ignored, never used as an index or a size.
+                flagged.assign(std::size_t(std::max(0, stored.back().end)), false);
                 for (const StoredTrackFrame &f : TrackStore(project).track(utterance, info->trackModel)) {
-                    if (f.frame >= std::int64_t(flagged.size()))
-                        flagged.resize(std::size_t(f.frame) + 1, false);
-                    flagged[std::size_t(f.frame)] = f.flagged;
+                    if (f.frame >= 0 && f.frame < std::int64_t(flagged.size()))
+                        flagged[std::size_t(f.frame)] = f.flagged;
                 }
             }
         }

@@ -1,6 +1,7 @@
 #include "visemeseditor.h"
 
 #include "commands/visemecommands.h"
+#include "document/gesturesfacet.h"
 #include "document/labelsfacet.h"
 #include "document/modelsfacet.h"
 #include "document/projectdocument.h"
@@ -191,8 +192,9 @@ void VisemesEditor::buildEmptyPage()
     mSweepLast->setValue(defaults.last);
     mSweepStep->setValue(defaults.step);
     mSweepFirst->setToolTip(tr("The sweep's smallest number of visemes (the paper: 40)"));
-    mSweepLast->setToolTip(tr("The sweep's largest number of visemes (the paper: 600); lowered to below the number "
-                              "of gestures"));
+    mSweepLast->setToolTip(tr("The sweep's largest number of visemes (the paper: 600). The default range ends "
+                              "where visemes would hold 4 gestures on average; a range you type ends below the "
+                              "number of gestures"));
     mSweepStep->setToolTip(tr("The step of k (the paper: 5)"));
     auto *range = new QHBoxLayout;
     range->addWidget(mSweepFirst);
@@ -474,7 +476,7 @@ void VisemesEditor::refresh()
     mK->setValue(cur->visemes);
     QString info = tr("Current model: k = %1 by %2.").arg(cur->visemes).arg(toQString(cur->method));
     if (sweep)
-        info += QLatin1Char(' ') + tr("The sweep's knee: k = %1 (Kneedle on Dm).").arg(sweep->kneeK);
+        info += QLatin1Char(' ') + tr("The sweep's knee: k = %1 (Kneedle on Dm, or on Dn when Dm has none).").arg(sweep->kneeK);
     mKneeInfo->setText(info);
 
     // The charts first: the grid's selection, kept across the new cells, shows a viseme in them.
@@ -752,6 +754,11 @@ bool VisemesEditor::discover()
     o.sweep.last = mSweepLast->value();
     o.sweep.step = mSweepStep->value();
     o.sweep.method = visemes::ClusterMethod(mMethod->currentData().toInt());
+    // The default range is made for the paper's corpus and is fitted to the gestures with
+    // at least 4 per viseme; a range the user typed is kept up to the gesture count.
+    const visemes::SweepOptions defaults;
+    if (o.sweep.first != defaults.first || o.sweep.last != defaults.last || o.sweep.step != defaults.step)
+        o.minPerViseme = 1;
     std::string why;
     if (!o.sweep.isValid(&why)) {
         showMessage(toQString(why), true);
@@ -765,7 +772,9 @@ bool VisemesEditor::discover()
     const TaskResult r = mDocument->runJob(
         mStack, tr("Discovering the visemes..."),
         [&](const ProgressCallback &progress) { summary = facet.discover(o, progress); }, &error);
-    // The steps before a failure or a cancel have stored their results.
+    // The steps before a failure or a cancel have stored their results: a new gesture run
+    // (the labelling editor's gesture tier shows it) and perhaps visemes.
+    mDocument->gestures().runsChanged();
     facet.jobFinished();
     if (r == TaskResult::Failed) {
         showMessage(error, true);

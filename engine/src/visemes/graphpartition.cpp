@@ -15,8 +15,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
+#include <semaphore>
 
 #include <cmath>
 #include <mutex>
@@ -167,15 +169,24 @@ Clustering partitionGraphInChild(const SimilarityGraph &graph, const GraphCluste
         c.edgeCut = 0;
         return c;
     }
+    // At most this many children at once: each holds a copy of the graph and METIS's own
+    // work space, so a machine with many cores must not start one per core.
+    static std::counting_semaphore<kMaxMetisChildren> slots(kMaxMetisChildren);
+    slots.acquire();
+    struct Release
+    {
+        ~Release() { slots.release(); }
+    } release;
     int fds[2];
     if (::pipe2(fds, O_CLOEXEC) != 0)
-        throw Error(std::string("graph clustering: no pipe for the METIS process (") + std::strerror(errno) + ")");
+        return partitionGraph(graph, options); // no pipe: in this process, taking turns
     const pid_t pid = ::fork();
     if (pid < 0) {
-        const int e = errno;
+        // No process to be had (a process limit, or memory under strict overcommit): the
+        // same partition in this process, taking turns with the other calls.
         ::close(fds[0]);
         ::close(fds[1]);
-        throw Error(std::string("graph clustering: cannot start the METIS process (") + std::strerror(e) + ")");
+        return partitionGraph(graph, options);
     }
     if (pid == 0) {
         // The child: only this thread exists here. It runs METIS on its copy of the graph,
@@ -183,9 +194,14 @@ Clustering partitionGraphInChild(const SimilarityGraph &graph, const GraphCluste
         // Every other descriptor closed, among them other threads' pipes to their own
         // children, whose end of file would otherwise wait for this process too.
         const unsigned out = static_cast<unsigned>(fds[1]);
-        if (out > 0)
-            ::close_range(0, out - 1, 0);
-        ::close_range(out + 1, ~0U, 0);
+        const bool closed = (out == 0 || ::close_range(0, out - 1, 0) == 0) && ::close_range(out + 1, ~0U, 0) == 0;
+        if (!closed) { // kernels before 5.9 have no close_range
+            const long most = std::min(::sysconf(_SC_OPEN_MAX), 65536L);
+            for (long fd = 0; fd < most; ++fd) {
+                if (fd != fds[1])
+                    ::close(static_cast<int>(fd));
+            }
+        }
         std::vector<idx_t> part;
         idx_t edgecut = 0;
         std::int32_t rc = METIS_ERROR;

@@ -62,20 +62,31 @@ namespace {
 // Scalar) lies within `margin` of the k-th smallest screened so far. `margin` is twice a
 // rigorous bound of the screening's error against the direct double distance, so no row
 // of the exact k nearest is ever dropped.
+// Kept as (screened value in Scalar, row): 8 bytes in float, and every row's list lives
+// for the whole search.
+template<typename Scalar>
 struct Candidates
 {
-    std::vector<std::pair<double, std::int32_t>> kept;
+    std::vector<std::pair<Scalar, std::int32_t>> kept;
     double limit = std::numeric_limits<double>::infinity();
     double margin = 0;
     int k = 0;
 
-    void prune()
+    // Keeps every candidate within `margin` of the k-th smallest; a list that grew far past
+    // `capacity` before its first prune gives the memory back.
+    void prune(std::size_t capacity)
     {
         if (kept.size() < static_cast<std::size_t>(k))
             return;
         std::nth_element(kept.begin(), kept.begin() + (k - 1), kept.end());
-        limit = kept[static_cast<std::size_t>(k - 1)].first + margin;
-        std::erase_if(kept, [&](const auto &c) { return c.first > limit; });
+        limit = static_cast<double>(kept[static_cast<std::size_t>(k - 1)].first) + margin;
+        std::erase_if(kept, [&](const auto &c) { return static_cast<double>(c.first) > limit; });
+        if (kept.capacity() > 2 * capacity) {
+            std::vector<std::pair<Scalar, std::int32_t>> smaller;
+            smaller.reserve(capacity);
+            smaller.assign(kept.begin(), kept.end());
+            kept.swap(smaller);
+        }
     }
 };
 
@@ -119,7 +130,7 @@ void searchKnn(FeatureView features, const KnnOptions &options, KnnGraph &g, con
     // of b and by every earlier task, so each block's candidates have a lock. The kept set
     // does not depend on the order candidates arrive in (every row within the margin of
     // the k-th best is kept), so the result is the same for any thread count.
-    std::vector<Candidates> cand(n);
+    std::vector<Candidates<Scalar>> cand(n);
     const std::size_t pruneAt = static_cast<std::size_t>(4 * k + 64);
     for (std::size_t i = 0; i < n; ++i) {
         const double sq = std::sqrt(static_cast<double>(norms[static_cast<Eigen::Index>(i)])) + maxNorm;
@@ -131,10 +142,10 @@ void searchKnn(FeatureView features, const KnnOptions &options, KnnGraph &g, con
     const std::size_t blocks = static_cast<std::size_t>((rows + bs - 1) / bs);
     std::vector<std::mutex> locks(blocks);
     // Offers the screened values of one column of a dot block to the rows r0 .. r0 + nr.
-    auto offer = [&](Candidates &c, std::int32_t row, Scalar v) {
-        if (c.kept.empty())
+    auto offer = [&](Candidates<Scalar> &c, std::int32_t row, Scalar v) {
+        if (c.kept.capacity() == 0)
             c.kept.reserve(pruneAt);
-        c.kept.emplace_back(static_cast<double>(v), row);
+        c.kept.emplace_back(v, row);
     };
     parallelFor(
         blocks, options.threads,
@@ -155,7 +166,7 @@ void searchKnn(FeatureView features, const KnnOptions &options, KnnGraph &g, con
                 {
                     std::lock_guard<std::mutex> lock(locks[b]);
                     for (Eigen::Index i = 0; i < nq; ++i) {
-                        Candidates &c = cand[static_cast<std::size_t>(q0 + i)];
+                        Candidates<Scalar> &c = cand[static_cast<std::size_t>(q0 + i)];
                         const Scalar *col = dot.col(i).data();
                         const Scalar qn = norms[q0 + i];
                         const std::int32_t self = static_cast<std::int32_t>(q0 + i);
@@ -180,7 +191,7 @@ void searchKnn(FeatureView features, const KnnOptions &options, KnnGraph &g, con
                             }
                         }
                         if (c.kept.size() >= pruneAt || !std::isfinite(c.limit))
-                            c.prune();
+                            c.prune(pruneAt);
                     }
                 }
                 if (cb == b)
@@ -202,12 +213,12 @@ void searchKnn(FeatureView features, const KnnOptions &options, KnnGraph &g, con
                         if (!any)
                             continue;
                         for (Eigen::Index j = j0; j < j1; ++j) {
-                            Candidates &c = cand[static_cast<std::size_t>(r0 + j)];
+                            Candidates<Scalar> &c = cand[static_cast<std::size_t>(r0 + j)];
                             const Scalar v = qn + rn[j] - Scalar(2) * col[j];
                             if (static_cast<double>(v) <= c.limit) {
                                 offer(c, row, v);
                                 if (c.kept.size() >= pruneAt) {
-                                    c.prune();
+                                    c.prune(pruneAt);
                                     coarseLimits[static_cast<std::size_t>(j)] = atLeast<Scalar>(c.limit);
                                 }
                             }
@@ -215,9 +226,9 @@ void searchKnn(FeatureView features, const KnnOptions &options, KnnGraph &g, con
                     }
                 }
                 for (Eigen::Index j = 0; j < nr; ++j) {
-                    Candidates &c = cand[static_cast<std::size_t>(r0 + j)];
+                    Candidates<Scalar> &c = cand[static_cast<std::size_t>(r0 + j)];
                     if (!std::isfinite(c.limit))
-                        c.prune();
+                        c.prune(pruneAt);
                 }
             }
         },
@@ -230,8 +241,8 @@ void searchKnn(FeatureView features, const KnnOptions &options, KnnGraph &g, con
         });
     // The kept rows measured directly, sorted by (distance, index); the first k.
     parallelFor(n, options.threads, [&](std::size_t row, const std::atomic<bool> &) {
-        Candidates &c = cand[row];
-        c.prune();
+        Candidates<Scalar> &c = cand[row];
+        c.prune(pruneAt);
         std::vector<std::pair<double, std::int32_t>> exact;
         exact.reserve(c.kept.size());
         for (const auto &[v, j] : c.kept)
@@ -241,7 +252,7 @@ void searchKnn(FeatureView features, const KnnOptions &options, KnnGraph &g, con
             g.distance[row * k + t] = exact[t].first;
             g.index[row * k + t] = exact[t].second;
         }
-        std::vector<std::pair<double, std::int32_t>>().swap(c.kept);
+        std::vector<std::pair<Scalar, std::int32_t>>().swap(c.kept);
     });
 }
 

@@ -10,9 +10,13 @@
 
 namespace dv::visemes::detail {
 
+// At most this many METIS children run at once (the others wait for a slot).
+inline constexpr int kMaxMetisChildren = 8;
+
 // The same partition as partitionGraph(graph, options), computed in a child process
 // (fork; POSIX only). When `stop` becomes true the child is killed and Cancelled thrown.
-// Throws dv::Error as partitionGraph does, and when the child cannot be started or dies.
+// When no child can be started (no pipe, no process), partitionGraph runs it here instead.
+// Throws dv::Error as partitionGraph does, and when the child dies.
 Clustering partitionGraphInChild(const SimilarityGraph &graph, const GraphClusterOptions &options,
                                  const std::atomic<bool> *stop = nullptr);
 

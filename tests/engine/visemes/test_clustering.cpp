@@ -53,6 +53,36 @@ TEST(KnnGraph, MatchesBruteForceOnRandomData)
 // The screening (float or double GEMMs) must never change the answer: the exact k nearest
 // by the direct distance, ties to the lower index, even far from the origin (where the
 // GEMM form cancels) and with duplicated rows (exact ties).
+TEST(KnnGraph, SameResultForAnyThreadCountAndManyBlocks)
+{
+    // The symmetric search shares every row's candidates between tasks (a lock per
+    // block): with many small blocks and a long list, 1, 2 and 5 threads must agree.
+    const auto b = dvtest::makeBlobs(6, 70, 12, 1.5, 77);
+    KnnOptions o;
+    o.neighbours = 50;
+    o.queryBlock = 16;
+    o.referenceBlock = 16;
+    o.threads = 1;
+    const KnnGraph one = buildKnnGraph(b.view(), o);
+    for (int threads : {2, 5}) {
+        o.threads = threads;
+        const KnnGraph many = buildKnnGraph(b.view(), o);
+        EXPECT_EQ(many.index, one.index) << threads << " threads";
+        EXPECT_EQ(many.distance, one.distance) << threads << " threads";
+    }
+    // And it is the exact answer.
+    const FeatureView f = b.view();
+    for (std::size_t i = 0; i < f.rows; i += 37) {
+        std::vector<std::pair<double, std::int32_t>> all;
+        for (std::size_t j = 0; j < f.rows; ++j)
+            if (j != i)
+                all.emplace_back(directDistance(f, i, j), static_cast<std::int32_t>(j));
+        std::sort(all.begin(), all.end());
+        for (int t = 0; t < 50; ++t)
+            EXPECT_EQ(one.neighboursOf(i)[t], all[static_cast<std::size_t>(t)].second) << "row " << i << ", rank " << t;
+    }
+}
+
 TEST(KnnGraph, ExactWithTiesFarFromTheOrigin)
 {
     const std::size_t n = 420, d = 40;

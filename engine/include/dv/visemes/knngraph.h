@@ -54,7 +54,9 @@ struct KnnGraph
 // only those are measured directly as sqrt(sum (a-b)^2) and sorted by (distance, index).
 // So the result is the exact k nearest of the direct distances, ties to the lower index.
 // Cost: N^2 D / 2 multiply-adds (the GEMMs, each block pair once) plus N^2 comparisons;
-// memory O(N k + N D floats + threads * block^2). Throws dv::Error on invalid options or features,
+// memory: the result (12 N k bytes), the rows as floats (4 N D), every row's candidate
+// list while the search runs (at most 8 (4 k + 64) bytes per row in float: 2.1 KB at
+// k = 50), and threads * block^2 floats of products. Throws dv::Error on invalid options or features,
 // and dv::Cancelled when `progress` says stop.
 KnnGraph buildKnnGraph(FeatureView features, const KnnOptions &options, const ProgressCallback &progress = {});
 
