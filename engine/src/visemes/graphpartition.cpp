@@ -164,6 +164,14 @@ namespace detail {
 Clustering partitionGraphInChild(const SimilarityGraph &graph, const GraphClusterOptions &options,
                                  const std::atomic<bool> *stop)
 {
+    if (stop && stop->load())
+        throw Cancelled();
+#if defined(__SANITIZE_ADDRESS__)
+    // AddressSanitizer's allocator (GCC 12) is not fork-safe: a child forked while another
+    // thread holds its lock waits for it forever (seen in METIS's first malloc). Under ASan
+    // the partitions are computed here, taking turns; glibc's malloc is safe across fork.
+    return partitionGraph(graph, options);
+#endif
     Clustering c = prepare(graph, options);
     if (options.clusters == 1) {
         c.edgeCut = 0;

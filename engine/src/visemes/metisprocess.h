@@ -15,7 +15,8 @@ inline constexpr int kMaxMetisChildren = 8;
 
 // The same partition as partitionGraph(graph, options), computed in a child process
 // (fork; POSIX only). When `stop` becomes true the child is killed and Cancelled thrown.
-// When no child can be started (no pipe, no process), partitionGraph runs it here instead.
+// When no child can be started (no pipe, no process), and in AddressSanitizer builds
+// (its allocator is not fork-safe), partitionGraph runs it here instead.
 // Throws dv::Error as partitionGraph does, and when the child dies.
 Clustering partitionGraphInChild(const SimilarityGraph &graph, const GraphClusterOptions &options,
                                  const std::atomic<bool> *stop = nullptr);
