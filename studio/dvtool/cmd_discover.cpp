@@ -378,34 +378,27 @@ int runDiscover(Invocation &inv)
     auto project = openProject(inv, dv::OpenMode::ReadWrite, &code);
     if (!project)
         return code;
+    dv::pipeline::DiscoverProjectOptions o;
+    o.segment = seg;
+    o.superFeatures = sfo;
+    o.sweep = so;
+    if (inv.isSet(QStringLiteral("sweep")))
+        o.minPerViseme = 1; // a range the user gave is kept up to the gesture count
     return guarded(inv, [&] {
-        const auto s = dv::pipeline::segmentProject(*project, seg, inv.progress());
+        const auto d = dv::pipeline::discoverProject(*project, o, inv.progress());
         inv.endProgress();
-        inv.out() << Tr::tr("Segmented: %1").arg(dv::toQString(s.briefReport())) << Qt::endl;
-        sfo.run = s.run;
-        const auto f = dv::pipeline::superFeaturesForProject(*project, sfo, inv.progress());
-        inv.endProgress();
-        inv.out() << Tr::tr("Super-features: %1").arg(dv::toQString(f.briefReport())) << Qt::endl;
-        // A small corpus has fewer gestures than the paper's sweep reaches: unless the range
-        // was given, end it where visemes would hold 4 gestures on average (as the studio).
-        if (dv::pipeline::fitSweepToGestures(so, f.gestures,
-                                             inv.isSet(QStringLiteral("sweep")) ? 1 : dv::pipeline::DiscoverProjectOptions{}.minPerViseme))
-            inv.out() << Tr::tr("The sweep ends at k = %1, below the %2 gestures").arg(so.last).arg(f.gestures)
+        inv.out() << Tr::tr("Segmented: %1").arg(dv::toQString(d.segment.briefReport())) << Qt::endl;
+        inv.out() << Tr::tr("Super-features: %1").arg(dv::toQString(d.superFeatures.briefReport())) << Qt::endl;
+        if (d.sweepFitted)
+            inv.out() << Tr::tr("The sweep ends at k = %1, below the %2 gestures")
+                             .arg(d.sweep.sweep.points.back().k)
+                             .arg(d.superFeatures.gestures)
                       << Qt::endl;
-        const auto w = dv::pipeline::sweepProject(*project, {so, s.run, true}, inv.progress());
-        inv.endProgress();
-        inv.out() << Tr::tr("Sweep: %1").arg(dv::toQString(w.briefReport())) << Qt::endl;
-        inv.out() << Tr::tr("Knee: k = %1").arg(w.sweep.kneeK) << Qt::endl;
-        if (!writePlots(inv, w.sweep))
+        inv.out() << Tr::tr("Sweep: %1").arg(dv::toQString(d.sweep.briefReport())) << Qt::endl;
+        inv.out() << Tr::tr("Knee: k = %1").arg(d.sweep.sweep.kneeK) << Qt::endl;
+        if (!writePlots(inv, d.sweep.sweep))
             return int(Failure);
-        dv::pipeline::ClusterProjectOptions co;
-        co.method = so.method;
-        co.graph = so.graph;
-        co.neighbours = w.sweep.neighbours; // the sweep's neighbour search serves again
-        co.run = s.run;
-        co.store = true;
-        const auto c = dv::pipeline::clusterProject(*project, w.sweep.kneeK, co, inv.progress());
-        inv.out() << Tr::tr("Clustered: %1").arg(dv::toQString(c.briefReport())) << Qt::endl;
+        inv.out() << Tr::tr("Clustered: %1").arg(dv::toQString(d.cluster.briefReport())) << Qt::endl;
         return int(Success);
     });
 }
