@@ -4311,6 +4311,14 @@ Kurven für %n Viseme gefüllt,
         <source>Only this utterance (may be repeated)</source>
         <translation>Nur diese Äußerung (mehrfach möglich)</translation>
     </message>
+    <message>
+        <source>--jaw-rim needs a number such as 0.35, not &apos;%1&apos;</source>
+        <translation>--jaw-rim braucht eine Zahl wie 0.35, nicht &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>Band outside the jaw line the appearance covers, as a fraction of each jaw point&apos;s distance from the mouth (0 to 0.5; 0 none; default 0.35 from video frames only, none when images are among the training frames)</source>
+        <translation>Band außerhalb der Kieferlinie, das die Erscheinung mit abdeckt, als Anteil des Abstands jedes Kieferpunkts vom Mund (0 bis 0,5; 0 keins; Vorgabe 0,35 nur aus Videobildern, keins, wenn Bilder unter den Trainingsbildern sind)</translation>
+    </message>
 </context>
 <context>
     <name>main</name>

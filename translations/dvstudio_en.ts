@@ -4305,6 +4305,14 @@ Curves filled for %n visemes,
         <source>Only this utterance (may be repeated)</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>--jaw-rim needs a number such as 0.35, not &apos;%1&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Band outside the jaw line the appearance covers, as a fraction of each jaw point&apos;s distance from the mouth (0 to 0.5; 0 none; default 0.35 from video frames only, none when images are among the training frames)</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>main</name>

@@ -180,6 +180,13 @@ int runAamBuild(Invocation &inv)
         !positiveInt(inv, QStringLiteral("reference-width"), o.referenceWidth, &o.referenceWidth, &code) ||
         !positiveInt(inv, QStringLiteral("levels"), o.levels, &o.levels, &code))
         return code;
+    if (inv.isSet(QStringLiteral("jaw-rim"))) {
+        bool ok = false;
+        o.jawRim = inv.value(QStringLiteral("jaw-rim")).toDouble(&ok);
+        if (!ok)
+            return inv.usageError(
+                Tr::tr("--jaw-rim needs a number such as 0.35, not '%1'").arg(inv.value(QStringLiteral("jaw-rim"))));
+    }
     std::string why;
     if (!o.isValid(&why))
         return inv.usageError(dv::toQString(why));
@@ -333,6 +340,10 @@ void registerAamCommands(Cli &cli)
               {QStringLiteral("reference-width"), QChar(), QStringLiteral("PX"),
                Tr::tr("Width in pixels of the mean-shape mesh the appearance is sampled on (default 120)")},
               {QStringLiteral("levels"), QChar(), QStringLiteral("N"), Tr::tr("Resolution levels for fitting (default 2)")},
+              {QStringLiteral("jaw-rim"), QChar(), QStringLiteral("F"),
+               Tr::tr("Band outside the jaw line the appearance covers, as a fraction of each jaw point's distance "
+                      "from the mouth (0 to 0.5; 0 none; default 0.35 from video frames only, none when images are among "
+                      "the training frames)")},
               {QStringLiteral("from"), QChar(), QStringLiteral("frames|images|all"),
                Tr::tr("Build from annotated video frames, annotated images of the image sets, or both (default all)")}},
              1,

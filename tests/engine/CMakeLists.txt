@@ -26,6 +26,8 @@ dv_add_engine_test(test_discovery SOURCES pipeline/test_discovery.cpp LABELS ges
 # The tracking test compares with OpenCV's Lucas-Kanade tracker.
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs video)
 target_link_libraries(test_tracking PRIVATE ${OpenCV_LIBS})
+target_link_libraries(test_gridtracking PRIVATE ${OpenCV_LIBS})
+target_include_directories(test_gridtracking SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_include_directories(test_tracking SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(test_aam PRIVATE ${OpenCV_LIBS})
 target_include_directories(test_aam SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -309,6 +309,12 @@ void test_Dvtool::sampleAnnotateBuildTrackCycle()
     QCOMPARE(r.code, 1);
     QVERIFY2(r.err.contains(QStringLiteral("has 0 annotated frames and images; an appearance model needs at least 3")), qPrintable(r.err));
     QCOMPARE(dvtool({QStringLiteral("help"), QStringLiteral("aam"), QStringLiteral("build")}).code, 0);
+    r = dvtool({QStringLiteral("aam"), QStringLiteral("build"), QStringLiteral("--jaw-rim"), QStringLiteral("0.9"), project});
+    QCOMPARE(r.code, 2);
+    QVERIFY2(r.err.contains(QStringLiteral("the jaw rim must be between 0 and 0.5")), qPrintable(r.err));
+    r = dvtool({QStringLiteral("aam"), QStringLiteral("build"), QStringLiteral("--jaw-rim"), QStringLiteral("wide"), project});
+    QCOMPARE(r.code, 2);
+    QVERIFY2(r.err.contains(QStringLiteral("--jaw-rim needs a number such as 0.35, not 'wide'")), qPrintable(r.err));
 
     r = dvtool({QStringLiteral("landmarks"), QStringLiteral("import"), QStringLiteral("--ground-truth"),
                 QStringLiteral("--frames"), QStringLiteral("20"), project});

@@ -32,15 +32,21 @@ bool AamBuildOptions::isValid(std::string *error) const
         return fail("the reference frame must be 24 to 1000 pixels wide");
     if (levels < 1 || levels > 4)
         return fail("the pyramid must have 1 to 4 levels");
+    if (!(jawRim <= 0.5) || (jawRim < 0 && jawRim != -1))
+        return fail("the jaw rim must be between 0 and 0.5 of a jaw point's distance from the mouth (or -1: "
+                    "automatic)");
     return true;
 }
 
 std::string AamBuildOptions::describe() const
 {
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "%.0f%% shape, %.0f%% appearance, c %d-D, reference %d px, %d level%s",
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "%.0f%% shape, %.0f%% appearance, c %d-D, reference %d px, %d level%s, %s",
                   shapeVariance * 100, appearanceVariance * 100, combinedModes, referenceWidth, levels,
-                  levels == 1 ? "" : "s");
+                  levels == 1 ? "" : "s",
+                  jawRim > 0    ? ("jaw rim " + std::to_string(int(std::lround(jawRim * 100))) + "%").c_str()
+                  : jawRim == 0 ? "no jaw rim"
+                                : "jaw rim automatic");
     return buf;
 }
 
@@ -62,6 +68,16 @@ Shape2d AamModel::Data::toReference(const Shape2d &normalised, const Level &leve
     for (const Point2d &p : normalised)
         out.push_back({level.scale * p.x + level.offset.x, level.scale * p.y + level.offset.y});
     return out;
+}
+
+void AamModel::Data::setUpWarpMesh()
+{
+    warpTriangles = mesh.triangles;
+    warpSegments = mesh.segments;
+    for (const Triangle &t : rimTriangles(rim, mean)) {
+        warpTriangles.push_back(t);
+        warpSegments.push_back(Segment::Face);
+    }
 }
 
 int AamModel::Data::pyramidLevelFor(double imageScale, const Level &level, int available)
@@ -204,6 +220,18 @@ void AamModel::Data::derive()
                 b.col(j) /= norm;
         }
         L.basis = b;
+        // The rim vertices are linear in the points (warp.h), and so are their rows.
+        Eigen::MatrixXd bw(2 * Eigen::Index(withRim(mean, rim).size()), b.cols());
+        bw.topRows(n2) = b;
+        if (!rim.empty()) {
+            Eigen::MatrixXd centre = Eigen::MatrixXd::Zero(2, b.cols());
+            for (int k : rim.centre)
+                centre += b.middleRows(2 * k, 2);
+            centre /= double(rim.centre.size());
+            for (std::size_t i = 0; i < rim.from.size(); ++i)
+                bw.middleRows(n2 + 2 * Eigen::Index(i), 2)
+                    = (1 + rim.factor) * b.middleRows(2 * rim.from[i], 2) - rim.factor * centre;
+        }
 
         // Gradient of the mean texture over the reference frame.
         const PiecewiseAffineWarp &w = L.warp;
@@ -230,9 +258,9 @@ void AamModel::Data::derive()
                                   : 2.0f);
             const Triangle &t = w.triangles()[std::size_t(px.triangle)];
             for (Eigen::Index j = 0; j < b.cols(); ++j) {
-                const double dx = px.alpha * b(2 * t[0], j) + px.beta * b(2 * t[1], j) + px.gamma * b(2 * t[2], j);
+                const double dx = px.alpha * bw(2 * t[0], j) + px.beta * bw(2 * t[1], j) + px.gamma * bw(2 * t[2], j);
                 const double dy =
-                    px.alpha * b(2 * t[0] + 1, j) + px.beta * b(2 * t[1] + 1, j) + px.gamma * b(2 * t[2] + 1, j);
+                    px.alpha * bw(2 * t[0] + 1, j) + px.beta * bw(2 * t[1] + 1, j) + px.gamma * bw(2 * t[2] + 1, j);
                 sd(k, j) = float(gx * dx + gy * dy);
             }
         }
@@ -268,6 +296,8 @@ AamModel AamModel::build(const LandmarkScheme &scheme, const std::vector<Trainin
     auto d = std::make_shared<Data>();
     d->scheme = scheme.name();
     d->options = options;
+    if (d->options.jawRim < 0)
+        d->options.jawRim = AamBuildOptions::kDefaultJawRim;
     d->frames = int(frames.size());
     d->points = scheme.pointCount();
     reportProgress(progress, 0.02, "aligning shapes");
@@ -286,26 +316,38 @@ AamModel AamModel::build(const LandmarkScheme &scheme, const std::vector<Trainin
     d->shapeVar = shapePca.variances;
     d->shapeTotal = shapePca.totalVariance;
     d->mesh = triangulate(scheme, d->mean);
+    d->rim = jawRim(scheme, d->options.jawRim);
+    d->setUpWarpMesh();
 
-    // Reference frames, finest first.
+    // Reference frames, finest first: the mean shape is referenceWidth pixels wide, and the
+    // frame holds it and its rim.
     double minX = 1e9, maxX = -1e9, minY = 1e9, maxY = -1e9;
-    for (const Point2d &p : d->mean) {
+    for (const Point2d &p : withRim(d->mean, d->rim)) {
         minX = std::min(minX, p.x);
         maxX = std::max(maxX, p.x);
         minY = std::min(minY, p.y);
         maxY = std::max(maxY, p.y);
     }
+    double meanMinX = 1e9, meanMaxX = -1e9, meanMinY = 1e9;
+    for (const Point2d &p : d->mean) {
+        meanMinX = std::min(meanMinX, p.x);
+        meanMaxX = std::max(meanMaxX, p.x);
+        meanMinY = std::min(meanMinY, p.y);
+    }
     for (int l = 0; l < options.levels; ++l) {
         Data::Level L;
         L.pyramid = l;
-        const double width = options.referenceWidth / std::pow(2.0, l);
-        L.scale = width / (maxX - minX);
-        L.offset = {2.0 - L.scale * minX, 2.0 - L.scale * minY};
-        const int w = int(std::ceil(width + 4));
-        const int h = int(std::ceil((maxY - minY) * L.scale + 4));
-        L.warp = PiecewiseAffineWarp(d->toReference(d->mean, L), d->mesh.triangles, w, h);
+        L.scale = options.referenceWidth / std::pow(2.0, l) / (meanMaxX - meanMinX);
+        // The mean shape 2 pixels in from the top left, as without a rim, moved right and
+        // down by whole pixels to make room for the rim: the mesh lies on the pixel grid as
+        // it would without one (a nearly closed mean inner mouth covers few pixel centres).
+        L.offset = {2.0 - L.scale * meanMinX + std::ceil(L.scale * (meanMinX - minX) - 1e-9),
+                    2.0 - L.scale * meanMinY + std::ceil(L.scale * (meanMinY - minY) - 1e-9)};
+        const int w = int(std::ceil(L.scale * maxX + L.offset.x + 2));
+        const int h = int(std::ceil(L.scale * maxY + L.offset.y + 2));
+        L.warp = PiecewiseAffineWarp(d->toReference(d->mean, L), d->warpTriangles, w, h, SIZE_MAX, d->rim);
         for (const auto &px : L.warp.pixels())
-            L.segment.push_back(std::uint8_t(d->mesh.segments[std::size_t(px.triangle)]));
+            L.segment.push_back(std::uint8_t(d->warpSegments[std::size_t(px.triangle)]));
         d->levels.push_back(std::move(L));
     }
 
@@ -552,7 +594,8 @@ Image AamModel::synthesize(const ModelParams &params, const Similarity &pose, in
         t += float(params.inner[std::size_t(m)]) * L.a.col(m);
     for (int m = 0; m < L.n2 && m < int(params.face.size()); ++m)
         t += float(params.face[std::size_t(m)]) * L.a.col(L.n1 + m);
-    const Shape2d shape = shapeInstance(params.shape, pose);
+    const Shape2d shape = withRim(shapeInstance(params.shape, pose), d->rim); // with the jaw rim
+    const Shape2d &reference = L.warp.reference();
     // Grey levels round mid grey, scaled so that no texel clips.
     const double gain = std::min(40.0, 120.0 / std::max(1e-6f, t.cwiseAbs().maxCoeff()));
     Image out;
@@ -597,10 +640,10 @@ Image AamModel::synthesize(const ModelParams &params, const Similarity &pose, in
     // pixels at the mesh's edge finds texture, not background.
     std::vector<std::uint8_t> written(std::size_t(width) * std::size_t(height), 0);
     for (const double slack : {0.0, 2.5}) {
-        for (const Triangle &tri : d->mesh.triangles) {
+        for (const Triangle &tri : d->warpTriangles) {
             const Point2d a = shape[std::size_t(tri[0])], b = shape[std::size_t(tri[1])], c = shape[std::size_t(tri[2])];
-            const Point2d ra = L.reference[std::size_t(tri[0])], rb = L.reference[std::size_t(tri[1])],
-                          rc = L.reference[std::size_t(tri[2])];
+            const Point2d ra = reference[std::size_t(tri[0])], rb = reference[std::size_t(tri[1])],
+                          rc = reference[std::size_t(tri[2])];
             const double det = (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
             if (std::abs(det) < 1e-9)
                 continue;
@@ -658,7 +701,8 @@ std::string AamModel::summary() const
 namespace {
 
 // Layout version of the "aam" archive; bump it whenever the fields below change.
-constexpr std::uint32_t kArchiveVersion = 1;
+// 2: the jaw rim (issue 12); a version-1 model has none.
+constexpr std::uint32_t kArchiveVersion = 2;
 
 void putMatrix(ArchiveWriter &w, std::string_view name, const Eigen::MatrixXd &m)
 {
@@ -706,6 +750,9 @@ std::string AamModel::serialize() const
     }
     w.integers("triangles", triangles);
     w.integers("segments", segments);
+    w.real("jaw rim", d->rim.factor);
+    w.integers("jaw rim points", std::vector<std::int64_t>(d->rim.from.begin(), d->rim.from.end()));
+    w.integers("jaw rim centre", std::vector<std::int64_t>(d->rim.centre.begin(), d->rim.centre.end()));
     std::vector<double> mean;
     for (const Point2d &p : d->mean) {
         mean.push_back(p.x);
@@ -749,7 +796,7 @@ AamModel AamModel::deserialize(std::string_view bytes)
     if (bytes.starts_with("DVAAM"))
         throw Error("the stored appearance model was built by an older DV Studio (before model archives, with "
                     "other flag thresholds); build it again");
-    ArchiveReader r(bytes, "aam", kArchiveVersion, "the stored appearance model");
+    ArchiveReader r(bytes, "aam", 1, kArchiveVersion, "the stored appearance model");
     auto d = std::make_shared<Data>();
     d->scheme = r.string("scheme");
     d->options.shapeVariance = r.real("shape variance kept");
@@ -781,6 +828,24 @@ AamModel AamModel::deserialize(std::string_view bytes)
         d->mesh.triangles.push_back(tri);
         d->mesh.segments.push_back(Segment(segments[t]));
     }
+    d->options.jawRim = 0;
+    if (r.version() >= 2) {
+        const double rim = r.real("jaw rim");
+        const auto from = r.integers("jaw rim points"), centre = r.integers("jaw rim centre");
+        if (!(rim >= 0 && rim <= 0.5) || (rim > 0 && (from.size() < 2 || centre.empty())))
+            r.fail("its jaw rim (" + std::to_string(rim) + ", " + std::to_string(from.size()) + " points) is invalid");
+        for (const auto *list : {&from, &centre})
+            for (std::int64_t v : *list) {
+                if (v < 0 || v >= d->points)
+                    r.fail("its jaw rim names point " + std::to_string(v) + " of " + std::to_string(d->points));
+            }
+        d->options.jawRim = rim;
+        if (rim > 0) {
+            d->rim.factor = rim;
+            d->rim.from.assign(from.begin(), from.end());
+            d->rim.centre.assign(centre.begin(), centre.end());
+        }
+    }
     const std::vector<double> mean = r.reals("mean shape", 2 * std::int64_t(d->points));
     for (std::size_t i = 0; i + 1 < mean.size(); i += 2)
         d->mean.push_back({mean[i], mean[i + 1]});
@@ -807,6 +872,7 @@ AamModel AamModel::deserialize(std::string_view bytes)
     const std::int64_t levels = r.integer("levels", 1, 8);
     if (levels != d->options.levels)
         r.fail("it has " + std::to_string(levels) + " pyramid levels, built with " + std::to_string(d->options.levels));
+    d->setUpWarpMesh();
     for (std::int64_t l = 0; l < levels; ++l) {
         Data::Level L;
         L.scale = r.real("level scale");
@@ -826,30 +892,31 @@ AamModel AamModel::deserialize(std::string_view bytes)
         // tables would index outside it.
         const Shape2d reference = d->toReference(d->mean, L);
         double maxX = -1, maxY = -1;
-        for (const Point2d &p : reference) {
+        for (const Point2d &p : withRim(reference, d->rim)) {
             if (!(p.x >= -1 && p.y >= -1 && p.x <= w && p.y <= h))
                 r.fail("level " + std::to_string(l) + "'s mean shape lies outside its " + std::to_string(w) + "x"
                        + std::to_string(h) + " reference frame");
             maxX = std::max(maxX, p.x);
             maxY = std::max(maxY, p.y);
         }
-        // build() makes each frame the mean shape's extent, at most the reference width,
-        // plus a margin of 2 pixels on each side; a larger frame is damage (and its pixel
+        // build() makes each frame the extent of the mean shape and its rim (the mean shape
+        // is the reference width wide, the rim at most doubles that), plus a margin of 2
+        // pixels on each side; a larger frame is damage (and its pixel
         // table would be allocated for nothing).
-        if (w > d->options.referenceWidth + 5 || w > maxX + 4 || h > maxY + 4)
+        if (w > 2 * d->options.referenceWidth + 5 || w > maxX + 4 || h > maxY + 4)
             r.fail("level " + std::to_string(l) + "'s " + std::to_string(w) + "x" + std::to_string(h)
                    + " reference frame is larger than its mean shape (reference width "
                    + std::to_string(d->options.referenceWidth) + ")");
         // Each pixel has at least a float of mean texture in the bytes that follow, so a mesh
         // that covers more pixels than those can hold is refused before the warp stores them.
         try {
-            L.warp = PiecewiseAffineWarp(reference, d->mesh.triangles, w, h, r.bytesLeft() / sizeof(float));
+            L.warp = PiecewiseAffineWarp(reference, d->warpTriangles, w, h, r.bytesLeft() / sizeof(float), d->rim);
         } catch (const Error &e) {
             r.fail("level " + std::to_string(l) + ": " + e.what() + ", more than its textures hold");
         }
         std::int64_t innerPixels = 0;
         for (const auto &px : L.warp.pixels()) {
-            L.segment.push_back(std::uint8_t(d->mesh.segments[std::size_t(px.triangle)]));
+            L.segment.push_back(std::uint8_t(d->warpSegments[std::size_t(px.triangle)]));
             innerPixels += L.segment.back() == 0;
         }
         const std::int64_t pixels = L.warp.pixelCount();

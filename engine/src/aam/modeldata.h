@@ -16,7 +16,12 @@ struct AamModel::Data
     AamBuildOptions options;
     int frames = 0;
     int points = 0;
-    Mesh mesh;
+    Mesh mesh; // over the points (what AamModel::mesh() shows)
+    RimSpec rim; // the band outside the jaw line (AamBuildOptions::jawRim)
+    // What the warp covers: the mesh, then the rim's triangles (in the Face segment).
+    std::vector<Triangle> warpTriangles;
+    std::vector<Segment> warpSegments;
+    void setUpWarpMesh();
 
     // Shape model in normalised units (Procrustes frame): x = mean + modes p.
     Shape2d mean;

@@ -139,4 +139,36 @@ Mesh triangulate(const LandmarkScheme &scheme, const Shape2d &s)
     return mesh;
 }
 
+RimSpec jawRim(const LandmarkScheme &scheme, double factor)
+{
+    RimSpec rim;
+    const LandmarkContour *jaw = scheme.contour("jaw");
+    const LandmarkContour *lip = scheme.contour("outer lip");
+    if (!jaw || !lip || jaw->points.size() < 2 || lip->points.empty() || factor == 0)
+        return rim;
+    rim.factor = factor;
+    rim.from = jaw->points;
+    rim.centre = lip->points;
+    return rim;
+}
+
+std::vector<Triangle> rimTriangles(const RimSpec &rim, const Shape2d &meanShape)
+{
+    std::vector<Triangle> out;
+    if (rim.empty())
+        return out;
+    const int n = int(meanShape.size());
+    const Shape2d s = withRim(meanShape, rim);
+    for (int i = 0; i + 1 < int(rim.from.size()); ++i) {
+        const int a = rim.from[std::size_t(i)], b = rim.from[std::size_t(i) + 1], ra = n + i, rb = n + i + 1;
+        for (Triangle t : {Triangle{a, b, rb}, Triangle{a, rb, ra}}) {
+            const Point2d p = s[std::size_t(t[0])], q = s[std::size_t(t[1])], r = s[std::size_t(t[2])];
+            if (cross(p, q, r) < 0)
+                std::swap(t[1], t[2]);
+            out.push_back(t);
+        }
+    }
+    return out;
+}
+
 } // namespace dv::aam

@@ -25,9 +25,45 @@ float GreyImage::sample(double x, double y) const
     return top + fy * (bottom - top);
 }
 
+void appendRim(const Shape2d &shape, const RimSpec &rim, Shape2d &out)
+{
+    out = shape;
+    if (rim.empty())
+        return;
+    Point2d c{0, 0};
+    for (int k : rim.centre) {
+        c.x += shape.at(std::size_t(k)).x;
+        c.y += shape.at(std::size_t(k)).y;
+    }
+    const double n = double(std::max<std::size_t>(1, rim.centre.size()));
+    c.x /= n;
+    c.y /= n;
+    for (int k : rim.from) {
+        const Point2d &p = shape.at(std::size_t(k));
+        out.push_back({(1 + rim.factor) * p.x - rim.factor * c.x, (1 + rim.factor) * p.y - rim.factor * c.y});
+    }
+}
+
+Shape2d withRim(const Shape2d &shape, const RimSpec &rim)
+{
+    Shape2d out;
+    appendRim(shape, rim, out);
+    return out;
+}
+
+const Shape2d &PiecewiseAffineWarp::extended(const Shape2d &shape) const
+{
+    if (mRim.empty())
+        return shape;
+    thread_local Shape2d buffer;
+    appendRim(shape, mRim, buffer);
+    return buffer;
+}
+
 PiecewiseAffineWarp::PiecewiseAffineWarp(const Shape2d &reference, const std::vector<Triangle> &triangles, int width,
-                                         int height, std::size_t maxPixels)
-    : mReference(reference)
+                                         int height, std::size_t maxPixels, const RimSpec &rim)
+    : mRim(rim)
+    , mReference(withRim(reference, rim))
     , mTriangles(triangles)
     , mWidth(width)
     , mHeight(height)
@@ -39,9 +75,9 @@ PiecewiseAffineWarp::PiecewiseAffineWarp(const Shape2d &reference, const std::ve
     mInverse.assign(triangles.size(), Inverse{0, 0, 0, 0, 0, 0});
     for (int t = 0; t < int(triangles.size()); ++t) {
         mFirst.push_back(int(mPixels.size()));
-        const Point2d a = reference.at(std::size_t(triangles[std::size_t(t)][0]));
-        const Point2d b = reference.at(std::size_t(triangles[std::size_t(t)][1]));
-        const Point2d c = reference.at(std::size_t(triangles[std::size_t(t)][2]));
+        const Point2d a = mReference.at(std::size_t(triangles[std::size_t(t)][0]));
+        const Point2d b = mReference.at(std::size_t(triangles[std::size_t(t)][1]));
+        const Point2d c = mReference.at(std::size_t(triangles[std::size_t(t)][2]));
         const double det = (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
         if (std::abs(det) < 1e-12)
             continue; // degenerate: covers no pixels
@@ -81,8 +117,9 @@ PiecewiseAffineWarp::PiecewiseAffineWarp(const Shape2d &reference, const std::ve
     }
 }
 
-void PiecewiseAffineWarp::warp(const GreyImage &image, const Shape2d &shape, float *out) const
+void PiecewiseAffineWarp::warp(const GreyImage &image, const Shape2d &points, float *out) const
 {
+    const Shape2d &shape = extended(points);
     double minX = 1e300, minY = 1e300, maxX = -1e300, maxY = -1e300;
     for (const Point2d &p : shape) {
         minX = std::min(minX, p.x);
@@ -130,8 +167,9 @@ void PiecewiseAffineWarp::warp(const GreyImage &image, const Shape2d &shape, flo
     }
 }
 
-void PiecewiseAffineWarp::warpBarycentric(const GreyImage &image, const Shape2d &shape, float *out) const
+void PiecewiseAffineWarp::warpBarycentric(const GreyImage &image, const Shape2d &points, float *out) const
 {
+    const Shape2d &shape = extended(points);
     const std::size_t n = mPixels.size();
     // Each triangle's vertices in image coordinates, in float: a pixel's point is their
     // weighted sum (the triangle's affine map in barycentric form).

@@ -19,6 +19,23 @@
 
 namespace dv::aam {
 
+// A band of extra vertices outside a contour, so that the appearance model sees the edge
+// itself and not only the skin inside it (issue 12: the jaw line on real video). Vertex
+// N + i of an N-point shape is (1 + factor) x[from[i]] - factor * centroid(x[centre]): a
+// linear function of the shape, so it moves with the shape under any similarity and its
+// warp Jacobian follows from the points'. Triangles index the extra vertices as N + i.
+struct RimSpec
+{
+    double factor = 0;
+    std::vector<int> from;   // the contour's points, in order
+    std::vector<int> centre; // the points the band is pushed away from
+    bool empty() const { return from.empty() || factor == 0; }
+};
+
+// `shape` followed by its rim vertices (`out` is resized; `shape` itself when `rim` is empty).
+void appendRim(const Shape2d &shape, const RimSpec &rim, Shape2d &out);
+Shape2d withRim(const Shape2d &shape, const RimSpec &rim);
+
 class PiecewiseAffineWarp
 {
 public:
@@ -26,13 +43,16 @@ public:
     // `reference` in reference-frame pixels; the frame is width x height. Throws dv::Error
     // when the mesh covers more than `maxPixels` pixels (a stored model's budget: what
     // the textures that follow can hold), before storing more than that.
+    // With a `rim`, `reference` and the shapes warped later are the N points without it, and
+    // `triangles` may index the rim vertices as N + i.
     PiecewiseAffineWarp(const Shape2d &reference, const std::vector<Triangle> &triangles, int width, int height,
-                        std::size_t maxPixels = SIZE_MAX);
+                        std::size_t maxPixels = SIZE_MAX, const RimSpec &rim = {});
 
     int width() const { return mWidth; }
     int height() const { return mHeight; }
     int pixelCount() const { return int(mPixels.size()); }
-    const Shape2d &reference() const { return mReference; }
+    const Shape2d &reference() const { return mReference; } // with the rim vertices
+    const RimSpec &rim() const { return mRim; }
     const std::vector<Triangle> &triangles() const { return mTriangles; }
 
     // Reference pixel k: its position, triangle and barycentric coordinates.
@@ -55,6 +75,10 @@ public:
     void warpBarycentric(const GreyImage &image, const Shape2d &shape, float *out) const;
 
 private:
+    // `shape` with the rim vertices (a per-thread buffer), or `shape` itself without a rim.
+    const Shape2d &extended(const Shape2d &shape) const;
+
+    RimSpec mRim;
     Shape2d mReference;
     std::vector<Triangle> mTriangles;
     int mWidth = 0;

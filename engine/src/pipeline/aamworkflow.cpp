@@ -250,7 +250,14 @@ ProjectModel buildProjectModel(Project &project, const AamBuildOptions &options,
                     "; an appearance model needs at least 3 (annotate frames or images in the landmarks editor, "
                     "or 'dvtool landmarks import' / 'dvtool images import')");
     ProjectModel pm;
-    pm.model = AamModel::build(scheme, frames, options, [&](double f, std::string_view step) {
+    // The jaw rim (AamBuildOptions::jawRim) helps on video of one speaker against one
+    // background and hurts on photos of different people against different ones (the iBUG
+    // photos of test_imagesets: 5.7% of the mouth width after a fit without it, 19-22% with
+    // it), so by default a model with images among its training frames has none.
+    AamBuildOptions resolved = options;
+    if (resolved.jawRim < 0)
+        resolved.jawRim = images > 0 ? 0.0 : AamBuildOptions::kDefaultJawRim;
+    pm.model = AamModel::build(scheme, frames, resolved, [&](double f, std::string_view step) {
         return !progress || progress(0.2 + 0.75 * f, step);
     });
     StoredModel stored;
@@ -259,7 +266,7 @@ ProjectModel buildProjectModel(Project &project, const AamBuildOptions &options,
         stored.name += " and " + std::to_string(images) + " images";
     stored.kind = "aam";
     stored.scheme = scheme.name();
-    stored.settings = options.describe() + ", from " + trainingDataName(from);
+    stored.settings = resolved.describe() + ", from " + trainingDataName(from);
     stored.summary = pm.model.summary();
     pm.id = ModelStore(project).addModel(stored, pm.model.serialize());
     reportProgress(progress, 1.0, "done");

@@ -6,12 +6,15 @@
 #include "dv/core/error.h"
 #include "dv/sample/renderer.h"
 #include "dv/sample/samplecorpus.h"
+#include "testutil.h"
 
 #include <gtest/gtest.h>
 
 #include <zlib.h>
 
 #include <cstring>
+#include <fstream>
+#include <iterator>
 #include <functional>
 #include <random>
 #include <string>
@@ -373,4 +376,36 @@ TEST(ModelArchive, TexturesBeyondSinglePrecisionAreRefused)
         setMatrix(f.at("level mean texture"), a0, true);
     }));
     EXPECT_NE(e.find("\"level mean texture\" holds a value beyond single precision"), std::string::npos) << e;
+}
+
+// The jaw rim (AamBuildOptions::jawRim, issue 12) is stored with the model, and a damaged
+// one is refused like any other field.
+TEST(ModelArchive, JawRimIsStoredAndChecked)
+{
+    const AamModel m = AamModel::deserialize(modelBytes());
+    EXPECT_DOUBLE_EQ(m.options().jawRim, dv::aam::AamBuildOptions::kDefaultJawRim);
+    EXPECT_NE(m.options().describe().find("jaw rim 35%"), std::string::npos) << m.options().describe();
+    const std::string wide = errorOf(edited([](Fields &f) { f.at("jaw rim").data = bytesOf(0.9); }));
+    EXPECT_NE(wide.find("its jaw rim (0.900000, 14 points) is invalid"), std::string::npos) << wide;
+    const std::string point = errorOf(edited([](Fields &f) {
+        f.at("jaw rim points").data = bytesOf(std::uint64_t(2)) + bytesOf(std::vector<std::int64_t>{0, 99});
+    }));
+    EXPECT_NE(point.find("its jaw rim names point 99 of 34"), std::string::npos) << point;
+}
+
+// A model stored before the jaw rim (archive version 1, tests/data/handmade/aam) loads as
+// a model without one, fits as it did, and is stored again in the current layout.
+TEST(ModelArchive, VersionOneModelLoadsWithoutARim)
+{
+    std::ifstream in(dvtest::dataPath("handmade/aam/v1-small-1level.dvaam"), std::ios::binary);
+    const std::string v1{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    ASSERT_GT(v1.size(), 1000u);
+    const AamModel m = AamModel::deserialize(v1);
+    EXPECT_EQ(m.options().jawRim, 0.0);
+    EXPECT_NE(m.options().describe().find("no jaw rim"), std::string::npos) << m.options().describe();
+    const std::string again = m.serialize();
+    EXPECT_NE(again, v1);
+    const AamModel back = AamModel::deserialize(again);
+    EXPECT_EQ(back.serialize(), again);
+    EXPECT_EQ(back.referencePixels(), m.referencePixels());
 }

@@ -27,11 +27,23 @@ struct AamBuildOptions
     double shapeVariance = 0.95;      // fraction of shape variance the shape modes keep
     double appearanceVariance = 0.95; // the same for each appearance segment
     int combinedModes = 20;           // dimension of c (at most the number of frames - 1)
-    int referenceWidth = 120;         // width of the mesh in the finest reference frame, pixels
+    int referenceWidth = 120;         // width of the mean shape in the finest reference frame, pixels
     int levels = 2;                   // resolution pyramid levels for fitting (1 = none)
+    // A band outside the jaw line that the appearance model covers too, so the fit sees the
+    // jaw's edge and not only the skin inside it: each jaw point pushed this fraction of its
+    // distance from the centre of the outer lip further out (0: none, the mesh ends at the
+    // jaw line; at most 0.5). Negative: automatic, kDefaultJawRim for AamModel::build, and
+    // for pipeline::buildProjectModel kDefaultJawRim from video frames only and none when
+    // still images are among the training frames (see there).
+    // kDefaultJawRim was chosen on the real GRID clip bbaf2n and checked on id2_vcd_swwp2s
+    // (test_gridtracking; issue 12): rims of 0, 0.15, 0.25, 0.35 gave a jaw p95 of 7.76,
+    // 6.66, 6.60, 6.55% of the mouth width on bbaf2n, and a lip p95 of 3.70, 3.98, 3.82, 3.70%.
+    static constexpr double kDefaultJawRim = 0.35;
+    double jawRim = -1;
 
     bool isValid(std::string *error) const;
-    // One line for people: "95% shape, 95% appearance, c 20-D, reference 120 px, 2 levels".
+    // One line for people: "95% shape, 95% appearance, c 20-D, reference 120 px, 2 levels,
+    // jaw rim 35%".
     std::string describe() const;
 };
 
