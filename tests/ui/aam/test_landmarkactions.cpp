@@ -437,6 +437,11 @@ void test_LandmarkActions::suggestFramesListsUnannotatedFramesAcrossUtterances()
     QTest::mouseClick(list->viewport(), Qt::LeftButton, {}, list->visualItemRect(elsewhere).center());
     QCOMPARE(mWindow->document()->labels().currentUtterance(), utt);
     QCOMPARE(mEditor->currentFrame(), frame);
+    // On a loaded machine the suggesting shows a progress dialog, and when it closes
+    // Xvfb (no window manager) gives the activation back to no window, so the shortcut
+    // would go nowhere: the window is activated again, as a click on it would.
+    mWindow->activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(mWindow.get()));
     mView->setFocus();
     press(Qt::Key_C);
     QVERIFY(stored(utt, frame));
