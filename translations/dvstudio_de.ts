@@ -1728,6 +1728,18 @@ Klicken, um in %1 Viseme zu gruppieren</translation>
         <source>The stored model cannot be used: build it again.</source>
         <translation>Das gespeicherte Modell kann nicht verwendet werden: Erstellen Sie es neu.</translation>
     </message>
+    <message>
+        <source>Automatic</source>
+        <translation>Automatisch</translation>
+    </message>
+    <message>
+        <source>A band outside the jaw line that the appearance covers too, as a share of each jaw point&apos;s distance from the mouth. Automatic: 35% from video frames only, none when photos are among the training images</source>
+        <translation>Ein Band außerhalb der Kieferlinie, das die Erscheinung mit abdeckt, als Anteil des Abstands jedes Kieferpunkts vom Mund. Automatisch: 35 % nur aus Videobildern, keins, wenn Fotos unter den Trainingsbildern sind</translation>
+    </message>
+    <message>
+        <source>Jaw rim:</source>
+        <translation>Kieferrand:</translation>
+    </message>
 </context>
 <context>
     <name>dv::MoveBoundary</name>

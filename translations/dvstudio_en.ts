@@ -1725,6 +1725,18 @@ Click to cluster into %1 visemes</source>
         <source>The stored model cannot be used: build it again.</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Automatic</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A band outside the jaw line that the appearance covers too, as a share of each jaw point&apos;s distance from the mouth. Automatic: 35% from video frames only, none when photos are among the training images</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Jaw rim:</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>dv::MoveBoundary</name>

@@ -35,6 +35,7 @@ ModelEditor::ModelEditor(QObject *parent)
     , mCombined(new QSpinBox)
     , mReference(new QSpinBox)
     , mLevels(new QSpinBox)
+    , mJawRim(new QDoubleSpinBox)
     , mBuild(new QPushButton(tr("&Build Model")))
     , mStatus(new QLabel)
     , mModes(new QTableWidget(0, 4))
@@ -62,6 +63,16 @@ ModelEditor::ModelEditor(QObject *parent)
     mLevels->setRange(1, 4);
     mLevels->setValue(defaults.levels);
     mLevels->setToolTip(tr("Resolution levels for fitting: more levels find the face from further away"));
+    // AamBuildOptions::jawRim in percent; the lowest value is "automatic" (-1).
+    mJawRim->setRange(-5, 50);
+    mJawRim->setDecimals(0);
+    mJawRim->setSingleStep(5);
+    mJawRim->setSuffix(QStringLiteral(" %"));
+    mJawRim->setSpecialValueText(tr("Automatic"));
+    mJawRim->setValue(defaults.jawRim < 0 ? -5 : defaults.jawRim * 100);
+    mJawRim->setToolTip(tr("A band outside the jaw line that the appearance covers too, as a share of each jaw "
+                           "point's distance from the mouth. Automatic: 35% from video frames only, none when "
+                           "photos are among the training images"));
     connect(mBuild, &QPushButton::clicked, this, [this] { buildModel(); });
 
     auto *settings = new QGroupBox(tr("Build settings"));
@@ -71,6 +82,7 @@ ModelEditor::ModelEditor(QObject *parent)
     form->addRow(tr("Combined modes (c):"), mCombined);
     form->addRow(tr("Reference width:"), mReference);
     form->addRow(tr("Pyramid levels:"), mLevels);
+    form->addRow(tr("Jaw rim:"), mJawRim);
     form->addRow(mBuild);
     mStatus->setWordWrap(true);
     mStatus->setTextInteractionFlags(Qt::TextSelectableByMouse);
@@ -314,6 +326,7 @@ bool ModelEditor::buildModel()
     o.combinedModes = mCombined->value();
     o.referenceWidth = mReference->value();
     o.levels = mLevels->value();
+    o.jawRim = mJawRim->value() < 0 ? -1.0 : mJawRim->value() / 100.0;
     QString error;
     ProjectDocument *doc = mDocument;
     const TaskResult r = mDocument->runJob(mSplitter, tr("Building the appearance model..."),

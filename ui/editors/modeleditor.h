@@ -41,6 +41,7 @@ public:
 
     ModelView *modelView() const { return mView; }
     QPushButton *buildButton() const { return mBuild; }
+    QDoubleSpinBox *jawRimBox() const { return mJawRim; }
     // The status line above the modes (rich text).
     QString statusText() const;
     // The explorer's sliders (value in hundredths of a standard deviation) and what they move.
@@ -65,6 +66,7 @@ private:
     QSpinBox *mCombined;
     QSpinBox *mReference;
     QSpinBox *mLevels;
+    QDoubleSpinBox *mJawRim;
     QPushButton *mBuild;
     QLabel *mStatus;
     QTableWidget *mModes;

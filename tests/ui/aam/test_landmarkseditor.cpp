@@ -32,6 +32,7 @@
 #include <QStatusBar>
 #include <QTableView>
 #include <QTest>
+#include <QDoubleSpinBox>
 #include <QTimer>
 #include <QUndoGroup>
 #include <QUndoStack>
@@ -201,6 +202,21 @@ void test_LandmarksEditor::buildModelAndTheExplorerFollowsTheSliders()
     mWindow->showEditor(QStringLiteral("model"));
     ModelEditor *editor = mWindow->editor<ModelEditor>();
     QVERIFY(editor->buildButton()->isEnabled());
+    // The jaw rim: automatic by default (video frames only here, so 35%); typed down to
+    // 0 the model has none, and back to automatic.
+    QCOMPARE(editor->jawRimBox()->text(), QStringLiteral("Automatic"));
+    QTest::mouseClick(editor->buildButton(), Qt::LeftButton);
+    QVERIFY(mWindow->document()->models().model());
+    QCOMPARE(mWindow->document()->models().model()->model.options().jawRim, 0.35);
+    editor->jawRimBox()->setFocus();
+    editor->jawRimBox()->selectAll();
+    QTest::keyClicks(editor->jawRimBox(), QStringLiteral("0"));
+    QTest::keyClick(editor->jawRimBox(), Qt::Key_Return);
+    QCOMPARE(editor->jawRimBox()->value(), 0.0);
+    QTest::mouseClick(editor->buildButton(), Qt::LeftButton);
+    QCOMPARE(mWindow->document()->models().model()->model.options().jawRim, 0.0);
+    QTest::keyClick(editor->jawRimBox(), Qt::Key_Down);
+    QCOMPARE(editor->jawRimBox()->text(), QStringLiteral("Automatic"));
     QTest::mouseClick(editor->buildButton(), Qt::LeftButton);
     QVERIFY(mWindow->document()->models().model());
     QVERIFY(!editor->sliders().empty());
