@@ -220,18 +220,11 @@ void AamModel::Data::derive()
                 b.col(j) /= norm;
         }
         L.basis = b;
-        // The rim vertices are linear in the points (warp.h), and so are their rows.
-        Eigen::MatrixXd bw(2 * Eigen::Index(withRim(mean, rim).size()), b.cols());
-        bw.topRows(n2) = b;
-        if (!rim.empty()) {
-            Eigen::MatrixXd centre = Eigen::MatrixXd::Zero(2, b.cols());
-            for (int k : rim.centre)
-                centre += b.middleRows(2 * k, 2);
-            centre /= double(rim.centre.size());
-            for (std::size_t i = 0; i < rim.from.size(); ++i)
-                bw.middleRows(n2 + 2 * Eigen::Index(i), 2)
-                    = (1 + rim.factor) * b.middleRows(2 * rim.from[i], 2) - rim.factor * centre;
-        }
+        // The rim vertices are linear in the points (warp.h), so each direction's rim rows
+        // are the rim of the direction itself.
+        Eigen::MatrixXd bw(2 * Eigen::Index(points + rim.from.size() * !rim.empty()), b.cols());
+        for (Eigen::Index j = 0; j < b.cols(); ++j)
+            bw.col(j) = Eigen::Map<const Eigen::VectorXd>(flatten(withRim(unflatten(b.col(j)), rim)).data(), bw.rows());
 
         // Gradient of the mean texture over the reference frame.
         const PiecewiseAffineWarp &w = L.warp;
