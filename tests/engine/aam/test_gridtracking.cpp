@@ -246,8 +246,8 @@ TEST(GridTracking, RealClipsHeldOutFramesBeatInterpolation)
         // The lips, which the paper's units are made of (§4.1), beat both baselines, typical
         // and large error. The jaw beats Lucas-Kanade, and interpolation's median, by a thin
         // margin (with the jaw rim, AamBuildOptions::jawRim: bbaf2n 2.08% against 2.15%,
-        // id2_vcd_swwp2s 2.43% against 2.47%); its p95 is reported, not asserted: it does
-        // not beat interpolation's (bbaf2n 6.55% against 6.41%, id2_vcd_swwp2s 6.04% against
+        // id2_vcd_swwp2s 2.44% against 2.47%); its p95 is reported, not asserted: it does
+        // not beat interpolation's (bbaf2n 6.64% against 6.41%, id2_vcd_swwp2s 6.03% against
         // 5.72%; without the rim 7.76% and 6.34%). The GRID speakers' jaws hardly move, and
         // the detector's jaw is its least steady part, 3.4% worst-point jitter
         // (tests/data/real/SOURCES.md).
@@ -259,9 +259,9 @@ TEST(GridTracking, RealClipsHeldOutFramesBeatInterpolation)
         EXPECT_LT(aam.jaw.at(0.95), flow.jaw.at(0.95)) << "jaw, 95th percentile, against Lucas-Kanade";
         EXPECT_LT(aam.jaw.at(0.5), interp.jaw.at(0.5)) << "jaw, median";
         // The flags: few, and a flagged frame is most often a real failure. Their recall is
-        // low and reported (measured: bbaf2n 3 of 20 frames with a point more than 5% off,
-        // 1 of 4 with a lip point; id2_vcd_swwp2s 3 of 25 and 3 of 11; 4.6% of the frames
-        // flagged on each). The goal, 90% recall with under 10% flagged, cannot be met
+        // low and reported (measured: bbaf2n 3 of 21 frames with a point more than 5% off,
+        // 1 of 4 with a lip point, 4.6% of the frames flagged; id2_vcd_swwp2s 4 of 27 and
+        // 4 of 13, 6.2%). The goal, 90% recall with under 10% flagged, cannot be met
         // here: a third of the held-out frames have a point more than 5% off this
         // reference, so flagging under 10% of the frames catches under a third of them.
         EXPECT_LT(10 * flagged, heldOut) << "a tenth of the frames or more flagged";

@@ -37,7 +37,7 @@ struct AamBuildOptions
     // still images are among the training frames (see there).
     // kDefaultJawRim was chosen on the real GRID clip bbaf2n and checked on id2_vcd_swwp2s
     // (test_gridtracking; issue 12): rims of 0, 0.15, 0.25, 0.35 gave a jaw p95 of 7.76,
-    // 6.66, 6.60, 6.55% of the mouth width on bbaf2n, and a lip p95 of 3.70, 3.98, 3.82, 3.70%.
+    // 6.68, 6.70, 6.64% of the mouth width on bbaf2n, and a lip p95 of 3.70, 3.91, 3.78, 3.72%.
     static constexpr double kDefaultJawRim = 0.35;
     double jawRim = -1;
 
