@@ -4,8 +4,6 @@
 #include "dv/aam/trackfile.h"
 #include "fuzzutil.h"
 
-#include <cstdlib>
-
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size)
 {
     using namespace dv::aam;
@@ -27,12 +25,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
             appendTrackCsvRows(csv, r.utterance, dv::TimeBase(25, 1), {f});
         }
         const auto again = parseTrackCsv(csv, "again.csv");
-        if (again.size() != rows.size())
-            std::abort();
+        dvfuzz::require(again.size() == rows.size(), "a track CSV written again reads back to as many rows");
         for (std::size_t i = 0; i < rows.size(); ++i)
-            if (again[i].utterance != rows[i].utterance || again[i].frame != rows[i].frame
-                || again[i].c.size() != rows[i].c.size() || again[i].points.size() != rows[i].points.size())
-                std::abort();
+            dvfuzz::require(again[i].utterance == rows[i].utterance && again[i].frame == rows[i].frame
+                                && again[i].c.size() == rows[i].c.size()
+                                && again[i].points.size() == rows[i].points.size(),
+                            "a track CSV written again reads back to the same rows");
     });
     return 0;
 }
